@@ -1,0 +1,5 @@
+# The pinned LAMMPS: Debian source package lammps 20250204+dfsg.1-2 (LAMMPS 4 Feb 2025, trixie).
+LAMMPS_DEB_VERSION=20250204+dfsg.1-2
+LAMMPS_ORIG_TARBALL=lammps_20250204+dfsg.1.orig.tar.xz
+LAMMPS_ORIG_SHA256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
+LAMMPS_TOPDIR=lammps-4Feb2025
