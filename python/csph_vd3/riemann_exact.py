@@ -68,8 +68,12 @@ def sample(x, t, left: State, right: State, x0=0.5, gamma=1.4):
     """Density, velocity, pressure of the exact solution at positions x (array) and time t."""
     x = np.asarray(x, dtype=float)
     g = gamma
+    if t <= 0:  # the initial data (x0 itself belongs to the left state)
+        lm = x <= x0
+        return (np.where(lm, left.rho, right.rho), np.where(lm, left.u, right.u),
+                np.where(lm, left.p, right.p))
     p_s, u_s = star_state(left, right, g)
-    s = (x - x0) / t if t > 0 else np.sign(x - x0) * np.inf
+    s = (x - x0) / t
     rho = np.empty_like(x)
     u = np.empty_like(x)
     p = np.empty_like(x)
@@ -104,6 +108,36 @@ def sample(x, t, left: State, right: State, x0=0.5, gamma=1.4):
     side(left, -1.0, left_of_contact)
     side(right, +1.0, ~left_of_contact)
     return rho, u, p
+
+
+def wave_speeds(left: State, right: State, gamma=1.4):
+    """Characteristic speeds of the solution: dict with keys 'left' and 'right' (each a
+    tuple: (S,) for a shock, (head, tail) for a rarefaction) and 'contact'."""
+    g = gamma
+    p_s, u_s = star_state(left, right, g)
+    out = {"contact": u_s}
+    for name, st, sign in (("left", left, -1.0), ("right", right, 1.0)):
+        c = np.sqrt(g * st.p / st.rho)
+        if p_s > st.p:
+            q = p_s / st.p
+            out[name] = (st.u + sign * c * np.sqrt((g + 1.0) / (2.0 * g) * q
+                                                    + (g - 1.0) / (2.0 * g)),)
+        else:
+            c_s = c * (p_s / st.p) ** ((g - 1.0) / (2.0 * g))
+            out[name] = (st.u + sign * c, u_s + sign * c_s)
+    return out
+
+
+def conserved(rho, u, p, gamma=1.4):
+    """Conserved densities (mass, momentum, total energy per volume) of a 1-D ideal gas."""
+    rho, u, p = (np.asarray(a, dtype=float) for a in (rho, u, p))
+    return rho, rho * u, p / (gamma - 1.0) + 0.5 * rho * u * u
+
+
+def flux(rho, u, p, gamma=1.4):
+    """Euler fluxes (mass, momentum, energy) of a 1-D ideal gas."""
+    m, mom, en = conserved(rho, u, p, gamma)
+    return mom, mom * u + p, (en + p) * u
 
 
 # Toro (2009) Table 4.1 tests 1-5 and the classic Sod time
