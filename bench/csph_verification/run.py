@@ -1,0 +1,178 @@
+#!/usr/bin/env python
+"""Exact-solution verification benchmark (issue 3, "error against run time").
+
+For every case and method, runs the case at each resolution (serial, one at a time), and writes
+  results/<case>.md   table: method, resolution, particles, steps, wall time, L1 errors
+  results/<case>.png  log-log work-precision plot: L1 error vs wall time, one curve per method
+  results/<case>_profiles.png  final profiles at the finest resolution against the exact solution
+  results/all.json    every measurement (for regeneration of figures without rerunning)
+Usage:
+  build/venv/bin/python bench/csph_verification/run.py                      # everything
+  build/venv/bin/python bench/csph_verification/run.py --cases sod 123 --methods lammps-sph
+  build/venv/bin/python bench/csph_verification/run.py --replot             # figures from all.json
+"""
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parents[1] / "python"))
+
+from csph_vd3.cases import RunError, run_case  # noqa: E402
+
+# resolutions: particles per unit length (Riemann, Noh planar) or per unit length of the
+# square (Noh cylindrical, Sedov); chosen so that the whole suite fits in ~15 min on one core
+RESOLUTIONS = {
+    "sod": (50, 100, 200, 400),
+    "123": (50, 100, 200, 400),
+    "blast_left": (50, 100, 200, 400),
+    "collision": (50, 100, 200, 400),
+    "noh_planar": (50, 100, 200, 400),
+    "noh_cyl": (20, 30, 40, 60),
+    "sedov": (20, 30, 40, 60),
+}
+ERROR_KEY = {"sedov": "R"}  # the quantity on the work-precision plot (default rho)
+DEFAULT_METHODS = ["lammps-sph", "csph-o1-acoustic", "csph-o1-impedance", "csph-o1-hllc",
+                   "csph-o2-acoustic-minmod", "csph-o2-acoustic-vanleer", "csph-o2-hllc-vanleer"]
+CSPH_ONLY = {"noh_planar", "noh_cyl"}  # gamma = 5/3: LAMMPS sph/idealgas has gamma = 1.4 fixed
+
+
+def measure(cases, methods, out, budget):
+    rows = []
+    t_start = time.time()
+    profiles = {}
+    for case in cases:
+        for meth in methods:
+            if meth == "lammps-sph" and case in CSPH_ONLY:
+                continue
+            for res in RESOLUTIONS[case]:
+                if time.time() - t_start > budget:
+                    print(f"[bench] time budget {budget:.0f} s spent; stopping", flush=True)
+                    return rows, profiles
+                try:
+                    m = run_case(case, meth, res)
+                except (RunError, ValueError) as err:
+                    print(f"[bench] {case} {meth} {res}: FAILED {str(err).splitlines()[-1]}",
+                          flush=True)
+                    rows.append({"case": case, "method": meth, "resolution": res,
+                                 "failed": str(err)[-300:]})
+                    break  # finer resolutions of a failing method are not tried
+                r = m.row()
+                rows.append(r)
+                profiles[(case, meth)] = m.profile
+                errs = " ".join(f"{k}={v:.4g}" for k, v in m.l1.items())
+                print(f"[bench] {case:11s} {meth:26s} res {res:4d} N {m.particles:6d} "
+                      f"steps {m.steps:6d} wall {m.wall:8.3f} s  L1 {errs}", flush=True)
+                (out / "all.json").write_text(json.dumps(rows, indent=1))
+    return rows, profiles
+
+
+def table(rows, case):
+    rs = [r for r in rows if r["case"] == case]
+    if not rs:
+        return ""
+    keys = sorted({k for r in rs for k in r if k.startswith("L1_")})
+    head = "| method | resolution | particles | steps | wall (s) | " + " | ".join(keys) + " |"
+    lines = [f"### {case}", "", head, "|" + "---|" * (5 + len(keys))]
+    for r in rs:
+        if "failed" in r:
+            lines.append(f"| {r['method']} | {r['resolution']} | failed: "
+                         f"{r['failed'].splitlines()[-1][:80]} |")
+            continue
+        errs = " | ".join(f"{r[k]:.4g}" if k in r else "" for k in keys)
+        lines.append(f"| {r['method']} | {r['resolution']} | {r['particles']} | {r['steps']} | "
+                     f"{r['wall_s']:.3f} | {errs} |")
+    # observed convergence order of L1 between the two finest resolutions, per method
+    lines.append("")
+    for meth in dict.fromkeys(r["method"] for r in rs):
+        ok = [r for r in rs if r["method"] == meth and "failed" not in r]
+        if len(ok) >= 2:
+            a, b = ok[-2], ok[-1]
+            key = "L1_" + ERROR_KEY.get(case, "rho")
+            if a.get(key, 0) > 0 and b.get(key, 0) > 0:
+                order = np.log(a[key] / b[key]) / np.log(b["resolution"] / a["resolution"])
+                lines.append(f"- {meth}: observed order of {key} between resolutions "
+                             f"{a['resolution']} and {b['resolution']}: {order:.2f}")
+    return "\n".join(lines) + "\n"
+
+
+def plot(rows, case, out, profiles=None):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    key = "L1_" + ERROR_KEY.get(case, "rho")
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    drawn = False
+    for meth in dict.fromkeys(r["method"] for r in rows if r["case"] == case):
+        ok = [r for r in rows if r["case"] == case and r["method"] == meth and key in r]
+        if not ok:
+            continue
+        ax.loglog([r["wall_s"] for r in ok], [r[key] for r in ok], "o-", label=meth)
+        drawn = True
+    if not drawn:
+        plt.close(fig)
+        return
+    ax.set_xlabel("wall time of the run loop (s, 1 core)")
+    ax.set_ylabel(key.replace("_", "(") + ")")
+    ax.set_title(f"{case}: error against run time")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / f"{case}.png", dpi=110)
+    plt.close(fig)
+    if profiles:
+        have = [(m, p) for (c, m), p in profiles.items() if c == case and "x" in p]
+        if have:
+            fig, axs = plt.subplots(3, 1, figsize=(6, 8), sharex=True)
+            for i, k in enumerate(("rho", "u", "p")):
+                for m, p in have:
+                    axs[i].plot(p["x"], p[k], ".", ms=2, label=m)
+                m, p = have[0]
+                axs[i].plot(p["x"], p[k + "_ex"], "k-", lw=1, label="exact")
+                axs[i].set_ylabel(k)
+            axs[0].legend(fontsize=6)
+            axs[0].set_title(f"{case}: finest resolution")
+            axs[-1].set_xlabel("x (or r)")
+            fig.tight_layout()
+            fig.savefig(out / f"{case}_profiles.png", dpi=110)
+            plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cases", nargs="*", default=list(RESOLUTIONS))
+    ap.add_argument("--methods", nargs="*", default=DEFAULT_METHODS)
+    ap.add_argument("--out", default=str(HERE / "results"))
+    ap.add_argument("--budget", type=float, default=1200.0, help="stop after this many seconds")
+    ap.add_argument("--replot", action="store_true")
+    ap.add_argument("--merge", action="store_true", help="add to an existing all.json")
+    a = ap.parse_args()
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    old = json.loads((out / "all.json").read_text()) if (out / "all.json").exists() else []
+    profiles = {}
+    if a.replot:
+        rows = old
+    else:
+        rows, profiles = measure(a.cases, a.methods, out, a.budget)
+        if a.merge:
+            done = {(r["case"], r["method"]) for r in rows}
+            rows = [r for r in old if (r["case"], r["method"]) not in done] + rows
+        (out / "all.json").write_text(json.dumps(rows, indent=1))
+    md = ["# CSPH verification: L1 error against run time", "",
+          "Regenerate: `build/venv/bin/python bench/csph_verification/run.py` "
+          "(serial runs, wall = LAMMPS loop time).", ""]
+    for case in dict.fromkeys(r["case"] for r in rows):
+        md.append(table(rows, case))
+        md.append(f"![{case}]({case}.png)\n")
+        plot(rows, case, out, profiles)
+    (out / "README.md").write_text("\n".join(md))
+    print(f"[bench] wrote {out}/README.md")
+
+
+if __name__ == "__main__":
+    main()

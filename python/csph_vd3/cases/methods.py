@@ -1,0 +1,155 @@
+"""The particle methods a verification case can be run with, each rendering the method-specific
+parts of a LAMMPS input: atom style, materials and states, pair/fix lines, run control, the final
+dump, and the translation of the dump back to (x, v, rho, p, e).
+
+Names:  "lammps-sph"                       LAMMPS's SPH package (pair sph/rhosum + sph/idealgas,
+                                           fix sph; gamma = 1.4 is hard-coded there)
+        "csph-o<1|2>-<solver>[-<limiter>]" our CSPH (fix csph, pair csph), e.g. csph-o1-acoustic,
+                                           csph-o2-hllc-vanleer (see /doc and csph-syntax)
+The smoothing scale is given the same way for all methods: `support` = kernel support radius
+(interaction cut-off) in initial particle spacings, so equal `support` means equal neighbours.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class Material:
+    """A particle type: mass per particle and its equation of state."""
+    mass: float
+    gamma: float = 1.4
+    eos: str | None = None  # CSPH EOS line arguments instead of ideal gas (e.g. "mie/gruneisen file Sn")
+
+
+class Method:
+    name = "?"
+    atom_style = "atomic"
+    adaptive = False
+
+    def preamble(self, dim):
+        return f"units lj\ndimension {dim}\natom_style {self.atom_style}\n"
+
+    def materials(self, mats: dict) -> str:
+        raise NotImplementedError
+
+    def set_state(self, select: str, rho: float, e: float, mass: float) -> str:
+        """Lines setting density rho and specific internal energy e on `select` (e.g. 'type 1',
+        'region hot')."""
+        raise NotImplementedError
+
+    def physics(self, dx: float, support: float, dim: int) -> str:
+        raise NotImplementedError
+
+    def run(self, t_end: float, dt: float) -> str:
+        raise NotImplementedError
+
+    def dump(self) -> str:
+        raise NotImplementedError
+
+    def state(self, d: dict, mats: dict) -> dict:
+        raise NotImplementedError
+
+
+class LammpsSPH(Method):
+    """LAMMPS SPH: Lucy kernel with cut-off `support`*dx, summation density every step,
+    Monaghan artificial viscosity alpha (0.75 as in examples/PACKAGES/sph/shock_tube),
+    fixed time step dt = cfl * dx / max(|u| + c) (cfl 0.1; the example runs at 0.06)."""
+    name = "lammps-sph"
+    atom_style = "sph"
+    cfl = 0.1
+
+    def __init__(self, alpha=0.75):
+        self.alpha = alpha
+
+    def materials(self, mats):
+        for m in mats.values():
+            if abs(m.gamma - 1.4) > 1e-12 or m.eos:
+                raise ValueError("LAMMPS pair sph/idealgas has gamma = 1.4 hard-coded")
+        return "".join(f"mass {t} {m.mass!r}\n" for t, m in mats.items())
+
+    def set_state(self, select, rho, e, mass):
+        # LAMMPS SPH stores the internal energy per particle (esph = m e)
+        return f"set {select} sph/rho {rho!r}\nset {select} sph/e {mass * e!r}\n"
+
+    def physics(self, dx, support, dim):
+        H = support * dx
+        return (f"pair_style hybrid/overlay sph/rhosum 1 sph/idealgas\n"
+                f"pair_coeff * * sph/rhosum {H!r}\n"
+                f"pair_coeff * * sph/idealgas {self.alpha!r} {H!r}\n"
+                "compute rho all sph/rho/atom\ncompute e all sph/e/atom\n"
+                f"neighbor {0.25 * H!r} bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix integrate all sph\n")
+
+    def run(self, t_end, dt):
+        n = max(1, int(np.ceil(t_end / dt)))
+        return (f"timestep {t_end / n!r}\nthermo {max(1, n // 10)}\n"
+                f"thermo_style custom step time cpu\nrun {n}\n")
+
+    def dump(self):
+        return "write_dump all custom final.dump id type mass x y z vx vy vz c_rho c_e modify sort id\n"
+
+    def state(self, d, mats):
+        m = d["mass"]
+        e = d["c_e"] / m
+        return {"x": d["x"], "y": d["y"], "z": d["z"], "vx": d["vx"], "vy": d["vy"],
+                "vz": d["vz"], "rho": d["c_rho"], "e": e, "p": 0.4 * d["c_rho"] * e, "m": m}
+
+
+class CSPH(Method):
+    """Our CSPH (syntax: doc/ and /tmp/csph-syntax.md).  Adaptive step (fix csph cfl), run
+    stopped by fix halt once the simulated time reaches t_end."""
+    atom_style = "atomic"
+    adaptive = True
+
+    def __init__(self, order=1, solver="acoustic", limiter=None, kernel="wendland/c2",
+                 kernel_radius=2.0, cfl=0.3, density="continuity"):
+        self.order, self.solver, self.limiter = order, solver, limiter
+        self.kernel, self.kernel_radius, self.cfl, self.density = kernel, kernel_radius, cfl, density
+        self.name = f"csph-o{order}-{solver}" + (f"-{limiter}" if limiter else "")
+
+    def materials(self, mats):
+        out = "".join(f"mass {t} {m.mass!r}\n" for t, m in mats.items())
+        out += f"fix hub all csph cfl {self.cfl!r} density {self.density}\n"
+        for t, m in mats.items():
+            model = m.eos or f"ideal/gas {m.gamma!r}"
+            out += f"fix eos{t} all csph/eos {t} {model}\n"
+        return out
+
+    def set_state(self, select, rho, e, mass):
+        return f"set {select} d_csph_rho {rho!r}\nset {select} d_csph_e {e!r}\n"
+
+    def physics(self, dx, support, dim):
+        h = support * dx / self.kernel_radius
+        order = f"order {self.order}" + (f" limiter {self.limiter}" if self.limiter else "")
+        return (f"pair_style csph kernel {self.kernel} solver {self.solver} {order}\n"
+                f"pair_coeff * * {h!r}\n"
+                f"neighbor {0.25 * support * dx!r} bin\nneigh_modify every 1 delay 0 check yes\n")
+
+    def run(self, t_end, dt):
+        # dt: the fixed-step estimate; the run may take up to ~cfl/0.1 times fewer steps
+        nmax = int(50 * np.ceil(t_end / dt)) + 1000
+        return (f"timestep {dt!r}\nvariable tnow equal time\n"
+                f"fix stop all halt 1 v_tnow >= {t_end!r} error continue\n"
+                f"thermo {max(1, nmax // 500)}\nthermo_style custom step time dt cpu\n"
+                f"run {nmax}\n")
+
+    def dump(self):
+        return ("write_dump all custom final.dump id type mass x y z vx vy vz "
+                "d_csph_rho d_csph_e d_csph_p modify sort id\n")
+
+    def state(self, d, mats):
+        return {"x": d["x"], "y": d["y"], "z": d["z"], "vx": d["vx"], "vy": d["vy"],
+                "vz": d["vz"], "rho": d["d_csph_rho"], "e": d["d_csph_e"], "p": d["d_csph_p"],
+                "m": d["mass"]}
+
+
+def method(name: str) -> Method:
+    """Method object from its name (see module doc)."""
+    if name == "lammps-sph":
+        return LammpsSPH()
+    parts = name.split("-")
+    if parts[0] == "csph" and len(parts) in (3, 4) and parts[1] in ("o1", "o2"):
+        return CSPH(order=int(parts[1][1]), solver=parts[2],
+                    limiter=parts[3] if len(parts) == 4 else None)
+    raise ValueError(f"unknown method {name!r}")
