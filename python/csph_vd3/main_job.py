@@ -1,0 +1,101 @@
+"""The README's main job: the shock tube of LAMMPS's SPH package (examples/PACKAGES/sph/shock_tube,
+shock3d.lmp, run unmodified from the pinned LAMMPS source), its L1 error against the exact ideal-gas
+Riemann solution computed here, its wall time, and a PNG of the profiles.
+
+    build/venv/bin/python -m csph_vd3.main_job [--out DIR]
+"""
+import argparse
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+
+from csph_vd3 import riemann_exact as rx
+from csph_vd3.errors import l1_profile
+from csph_vd3.lmp import lammps
+from csph_vd3.paths import BUILD, lammps_paths
+
+GAMMA = 1.4      # pair sph/idealgas hard-codes gamma = 1.4 (p = 0.4 rho e)
+T_END = 20.0     # the example runs 400 steps of 0.05
+X0 = 0.5         # the interface lies between the lattice planes x = 0 and x = 1
+WINDOW = (-50.0, 50.0)  # the range of the example's own exact_solution.dat; all waves stay inside
+LEFT, RIGHT = rx.State(1.0, 0.0, 1.0), rx.State(0.25, 0.0, 0.25)
+
+
+def exact(x, t=T_END):
+    return rx.sample(x, t, LEFT, RIGHT, x0=X0, gamma=GAMMA)
+
+
+EXAMPLE_DIR = "examples/PACKAGES/sph/shock_tube"
+
+
+def run_lammps_sph(workdir: Path, example="shock3d.lmp", screen=True) -> dict:
+    """Run LAMMPS's shock-tube example (shock3d.lmp, 16 064 particles, or shock2d.lmp, 2 008) in
+    workdir through the Python module; return the final state and the wall time of the run."""
+    example = Path(lammps_paths()["LAMMPS_SRC"]) / EXAMPLE_DIR / example
+    workdir.mkdir(parents=True, exist_ok=True)
+    cwd = os.getcwd()
+    os.chdir(workdir)
+    try:
+        lmp = lammps(screen=screen)
+        t0 = time.perf_counter()
+        lmp.file(str(example))
+        wall = time.perf_counter() - t0
+        n = lmp.extract_setting("nlocal")  # serial: every atom is local
+        x = lmp.numpy.extract_atom("x")[:n, 0].copy()
+        vx = lmp.numpy.extract_atom("v")[:n, 0].copy()
+        rho = lmp.numpy.extract_atom("rho")[:n].copy()
+        esph = lmp.numpy.extract_atom("esph")[:n].copy()
+        mass = lmp.numpy.extract_atom("mass")[lmp.numpy.extract_atom("type")[:n]].copy()
+        steps = lmp.get_thermo("step")
+        lmp.close()
+    finally:
+        os.chdir(cwd)
+    p = (GAMMA - 1.0) * rho * esph / mass  # LAMMPS SPH's esph is the internal energy of the particle
+    return {"method": "LAMMPS SPH (sph/rhosum + sph/idealgas, fix sph)", "x": x, "rho": rho, "u": vx,
+            "p": p, "wall": wall, "natoms": n, "steps": int(steps)}
+
+
+def plot(results, png: Path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    xe = np.linspace(*WINDOW, 2001)
+    ex = exact(xe)
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for ax, key, k in zip(axes, ("rho", "u", "p"), range(3)):
+        ax.plot(xe, ex[k], "k-", lw=1.2, label="exact")
+        for r in results:
+            ax.plot(r["x"], r[key], ".", ms=1.5, alpha=0.5, label=r["method"])
+        ax.set_xlim(*WINDOW)
+        lo, hi = ex[k].min(), ex[k].max()
+        ax.set_ylim(lo - 0.15 * (hi - lo + 0.1), hi + 0.15 * (hi - lo + 0.1))
+        ax.set_xlabel("x")
+        ax.set_title({"rho": "density", "u": "velocity", "p": "pressure"}[key])
+    axes[0].legend(fontsize=7, markerscale=5)
+    fig.suptitle(f"Shock tube (ρ,u,p) = (1,0,1) | (0.25,0,0.25), γ = {GAMMA}, t = {T_END}")
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", type=Path, default=BUILD / "main_job", help="output folder (default build/main_job)")
+    args = ap.parse_args(argv)
+    res = run_lammps_sph(args.out / "lammps_sph")
+    err = l1_profile(res["x"], res["rho"], res["u"], res["p"], exact, WINDOW)
+    png = args.out / "shock_tube.png"
+    plot([res], png)
+    print("\n=== Shock tube against the exact Riemann solution ===")
+    print(f"{'method':50s} {'particles':>9s} {'steps':>6s} {'L1(rho)':>9s} {'L1(u)':>9s} {'L1(p)':>9s} {'wall s':>8s}")
+    print(f"{res['method']:50s} {res['natoms']:9d} {res['steps']:6d} {err['rho']:9.4f} {err['u']:9.4f} "
+          f"{err['p']:9.4f} {res['wall']:8.2f}")
+    print(f"L1 = mean |f - f_exact| over the particles with {WINDOW[0]} <= x <= {WINDOW[1]} at t = {T_END}")
+    print(f"figure: {png}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,104 @@
+"""Example runs against their reference logs (LAMMPS convention log.<date>.<name>.<compiler>.<N>):
+run examples/<scene>/in.<name> on N ranks in a scratch copy of its folder and compare every thermo
+column of every run with the reference, within a relative tolerance (default 1e-6 of the column's
+scale; override per example with a line `# regression: rtol=1e-4` in the input).
+
+    python -m csph_vd3.regression [--gen-ref] [examples/<scene> ...]
+"""
+import argparse
+import re
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+from csph_vd3.paths import EXAMPLES
+from csph_vd3.runner import parse_thermo, run_lammps
+
+_REF = re.compile(r"^log\.(\d{1,2}[A-Za-z]{3}\d{2})\.(.+)\.g\+\+\.(\d+)$")
+
+
+def references(folders):
+    """(folder, name, nprocs, logfile) of every reference log in the folders."""
+    for folder in folders:
+        for log in sorted(Path(folder).glob("log.*")):
+            m = _REF.match(log.name)
+            if m and (log.parent / f"in.{m.group(2)}").is_file():
+                yield log.parent, m.group(2), int(m.group(3)), log
+
+
+def tolerance(infile: Path) -> float:
+    m = re.search(r"#\s*regression:\s*rtol\s*=\s*([0-9.eE+-]+)", infile.read_text())
+    return float(m.group(1)) if m else 1e-6
+
+
+def compare(ref_blocks, new_blocks, rtol):
+    """List of mismatch messages (empty if equal within rtol)."""
+    problems = []
+    if len(ref_blocks) != len(new_blocks):
+        return [f"{len(new_blocks)} thermo blocks, reference has {len(ref_blocks)}"]
+    for b, (rb, nb) in enumerate(zip(ref_blocks, new_blocks)):
+        if len(rb) != len(nb):
+            problems.append(f"run {b}: {len(nb)} thermo rows, reference has {len(rb)}")
+            continue
+        for col in rb[0]:
+            if col in ("CPU", "CPULeft", "TpS", "Cpu"):
+                continue
+            scale = max(max(abs(r[col]) for r in rb), 1e-300)
+            for k, (r, n) in enumerate(zip(rb, nb)):
+                if col not in n:
+                    problems.append(f"run {b}: column {col} missing")
+                    break
+                if abs(r[col] - n[col]) > rtol * scale:
+                    problems.append(f"run {b} row {k} {col}: {n[col]!r} vs reference {r[col]!r} (rtol {rtol})")
+                    break
+    return problems
+
+
+def run_one(folder: Path, name: str, nprocs: int):
+    with tempfile.TemporaryDirectory(prefix=f"reg-{name}-") as tmp:
+        work = Path(tmp) / folder.name
+        shutil.copytree(folder, work, ignore=shutil.ignore_patterns("log.*", "*.png", "dump.*"))
+        res = run_lammps((work / f"in.{name}").read_text(), nprocs=nprocs, cwd=work, log="log.new")
+        log = (work / "log.new").read_text() if (work / "log.new").exists() else ""
+    return res, log
+
+
+def run_all(folders=None, gen_ref=False):
+    """Run every example that has a reference log; returns (passed, failed)."""
+    folders = folders or sorted(p for p in EXAMPLES.iterdir() if p.is_dir())
+    passed = failed = 0
+    for folder, name, nprocs, ref in references(folders):
+        res, log = run_one(folder, name, nprocs)
+        label = f"{folder.name}/in.{name} np={nprocs}"
+        if not res.ok:
+            failed += 1
+            print(f"FAIL {label}: exit {res.returncode}\n{res.stdout[-2000:]}\n{res.stderr[-2000:]}")
+            continue
+        if gen_ref:
+            ref.write_text(log)
+            print(f"WROTE {ref}")
+            passed += 1
+            continue
+        problems = compare(parse_thermo(ref.read_text()), parse_thermo(log), tolerance(folder / f"in.{name}"))
+        if problems:
+            failed += 1
+            print(f"FAIL {label}:\n  " + "\n  ".join(problems[:10]))
+        else:
+            passed += 1
+            print(f"ok   {label}")
+    return passed, failed
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("folders", nargs="*", type=Path)
+    ap.add_argument("--gen-ref", action="store_true", help="rewrite the reference logs with this build")
+    args = ap.parse_args(argv)
+    passed, failed = run_all(args.folders, args.gen_ref)
+    print(f"regression: {passed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,102 @@
+"""Foundation checks: the build we run is ours, the plugin checker fails loudly, the exact
+solver matches LAMMPS's own published shock-tube solution, and LAMMPS SPH's shock tube (the
+side-by-side baseline) stays within its measured error of the exact solution."""
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from csph_vd3 import check_plugins, main_job
+from csph_vd3.errors import l1_profile
+from csph_vd3.paths import BUILD, LMP, lammps_paths, run_env
+
+
+def test_python_module_is_this_build(lmp):
+    import lammps as lammps_pkg
+    assert Path(lammps_pkg.__file__).resolve().is_relative_to((BUILD / "venv").resolve())
+    assert lmp.version() == 20250204  # the pinned Debian source package, not Debian 12's 2022 LAMMPS
+    for pkg in ("PLUGIN", "PYTHON", "SPH", "MACHDYN", "SHOCK", "EXTRA-FIX"):
+        assert lmp.has_package(pkg), pkg
+
+
+def test_lmp_executable_is_this_build():
+    out = subprocess.run([str(LMP), "-h"], capture_output=True, text=True, env=run_env())
+    assert "4 Feb 2025" in out.stdout
+    assert Path(os.path.realpath(LMP)).parent == Path(lammps_paths()["LAMMPS_BUILD"]).resolve()
+
+
+def test_every_registered_style_is_loaded():
+    want = check_plugins.expected_styles()
+    assert want <= check_plugins.loaded_styles()
+
+
+def test_missing_plugins_fail_loudly(tmp_path, monkeypatch):
+    monkeypatch.setenv("LAMMPS_PLUGIN_PATH", str(tmp_path))  # an empty plugin folder
+    if not check_plugins.expected_styles():
+        pytest.skip("no plugin styles registered yet")
+    with pytest.raises(RuntimeError, match="do not provide"):
+        check_plugins.check()
+
+
+def test_exact_solution_matches_lammps_reference_file():
+    # examples/PACKAGES/sph/shock_tube/exact_solution.dat puts the interface at x = 0; our runs use
+    # x0 = 0.5 (midway between the last left and first right lattice plane), so shift by 0.5.
+    ref = Path(lammps_paths()["LAMMPS_SRC"]) / main_job.EXAMPLE_DIR / "exact_solution.dat"
+    d = np.loadtxt(ref)
+    rho, u, p = main_job.exact(d[:, 0] + main_job.X0)
+    # the file prints 7 significant digits
+    assert np.max(np.abs(rho - d[:, 1])) < 1e-6
+    assert np.max(np.abs(u - d[:, 2])) < 1e-6
+    assert np.max(np.abs(p - d[:, 3])) < 1e-6
+
+
+def test_lammps_sph_shock_tube_baseline(tmp_path):
+    """shock2d.lmp (2 008 particles, 400 steps) of the pinned LAMMPS against the exact solution.
+    Measured with this build: L1(rho) = 0.0117, L1(u) = 0.0228, L1(p) = 0.0141 (shock3d: 0.0110,
+    0.0217, 0.0130). The bounds allow 15 % above those, so a real change in the baseline or in
+    the exact solver or in the error norm shows."""
+    res = main_job.run_lammps_sph(tmp_path, example="shock2d.lmp", screen=False)
+    assert res["natoms"] == 2008 and res["steps"] == 400
+    err = l1_profile(res["x"], res["rho"], res["u"], res["p"], main_job.exact, main_job.WINDOW)
+    assert err["n"] >= 780
+    assert err["rho"] < 0.0117 * 1.15
+    assert err["u"] < 0.0228 * 1.15
+    assert err["p"] < 0.0141 * 1.15
+
+
+MELT = """
+units lj
+atom_style atomic
+lattice fcc 0.8442
+region box block 0 8 0 8 0 8
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+velocity all create 3.0 87287 loop geom
+pair_style lj/cut 2.5
+pair_coeff 1 1 1.0 1.0 2.5
+neighbor 0.3 bin
+neigh_modify every 20 delay 0 check no
+fix 1 all nve
+thermo 50
+thermo_style custom step temp epair emol etotal press
+thermo_modify format float %.15g
+run 500
+"""
+
+
+@pytest.mark.parametrize("nprocs", [2, 4])
+def test_mpi_runs_match_serial(run, tmp_path, nprocs):
+    """mpirun -np N build/lmp on an LJ melt (2048 atoms, 500 steps) gives the serial thermo to
+    round-off growth (4 ranks run oversubscribed on 2 cores)."""
+    serial = run(MELT, nprocs=1, cwd=tmp_path / "np1")
+    par = run(MELT, nprocs=nprocs, cwd=tmp_path / f"np{nprocs}")
+    assert serial.ok and par.ok, par.stdout[-2000:] + par.stderr[-2000:]
+    assert f"on {nprocs} procs" in par.stdout
+    a, b = serial.thermo[-1], par.thermo[-1]
+    assert len(a) == len(b) == 11
+    for ra, rb in zip(a, b):
+        for col in ("Temp", "E_pair", "TotEng", "Press"):
+            assert rb[col] == pytest.approx(ra[col], rel=1e-9), (col, ra["Step"])

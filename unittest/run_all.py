@@ -1,0 +1,96 @@
+"""The test command's body: runs the three layers and ends with one plain closing line
+'N passed, N failed' summing them all.
+
+  layer 1  pytest unittest/python (Python module, and mpirun -np 1/2/4 build/lmp)
+  layer 2  LAMMPS's unittest harness (test_pair_style / test_fix_timestep of the pinned LAMMPS) on
+           every unittest/force-styles/*.yaml; fix-*.yaml go to test_fix_timestep
+  layer 3  examples against their reference logs (csph_vd3.regression)
+
+    build/venv/bin/python unittest/run_all.py [--layer 1|2|3] [-k PYTEST_EXPR]
+"""
+import argparse
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from csph_vd3 import check_plugins, regression
+from csph_vd3.paths import BUILD, REPO, lammps_paths, run_env
+
+RESULTS = BUILD / "test-results"
+
+
+def junit_counts(xml: Path):
+    """(passed, failed) from a JUnit XML file (pytest or googletest)."""
+    if not xml.exists():
+        return 0, 1
+    root = ET.parse(xml).getroot()
+    suites = [root] if root.tag == "testsuite" else root.findall("testsuite")
+    tests = sum(int(s.get("tests", 0)) for s in suites)
+    bad = sum(int(s.get("failures", 0)) + int(s.get("errors", 0)) for s in suites)
+    skipped = sum(int(s.get("skipped", 0)) + int(s.get("disabled", 0)) for s in suites)
+    return tests - bad - skipped, bad
+
+
+def layer_pytest(select):
+    xml = RESULTS / "pytest.xml"
+    cmd = [sys.executable, "-m", "pytest", "-q", "-rfE", str(REPO / "unittest" / "python"),
+           f"--junitxml={xml}", "-p", "no:cacheprovider"]
+    if select:
+        cmd += ["-k", select]
+    rc = subprocess.run(cmd, cwd=REPO, env=run_env()).returncode
+    if rc == 5:  # no tests collected is a failure of the suite, not a pass
+        return 0, 1
+    p, f = junit_counts(xml)
+    return p, (f if rc == 0 else max(f, 1))
+
+
+def layer_harness():
+    build = Path(lammps_paths()["LAMMPS_BUILD"])
+    folder = REPO / "unittest" / "force-styles"
+    passed = failed = 0
+    for yaml in sorted(folder.glob("*.yaml")):
+        exe = build / ("test_fix_timestep" if yaml.name.startswith("fix-") else "test_pair_style")
+        xml = RESULTS / f"harness-{yaml.stem}.xml"
+        out = subprocess.run([str(exe), str(yaml), "-d", str(folder), f"--gtest_output=xml:{xml}"],
+                             cwd=RESULTS, env=run_env(), capture_output=True, text=True, timeout=600)
+        p, f = junit_counts(xml)
+        if out.returncode != 0:
+            f = max(f, 1)
+            print(out.stdout[-4000:], out.stderr[-2000:])
+        print(f"harness {yaml.name}: {p} passed, {f} failed")
+        passed, failed = passed + p, failed + f
+    return passed, failed
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--layer", type=int, choices=(1, 2, 3))
+    ap.add_argument("-k", dest="select", help="pytest -k expression (layer 1)")
+    args = ap.parse_args(argv)
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    try:
+        styles = check_plugins.check()
+        print(f"plugins: {len(styles)} styles loaded from {check_plugins.plugin_dir()}")
+    except RuntimeError as exc:
+        print(f"ERROR: {exc}")
+        print("0 passed, 1 failed")
+        return 1
+    layers = {1: ("pytest", lambda: layer_pytest(args.select)), 2: ("LAMMPS unittest harness", layer_harness),
+              3: ("examples vs reference logs", regression.run_all)}
+    total_p = total_f = 0
+    summary = []
+    for n, (name, fn) in layers.items():
+        if args.layer and args.layer != n:
+            continue
+        print(f"\n===== layer {n}: {name} =====", flush=True)
+        p, f = fn()
+        summary.append(f"layer {n} ({name}): {p} passed, {f} failed")
+        total_p, total_f = total_p + p, total_f + f
+    print("\n" + "\n".join(summary))
+    print(f"{total_p} passed, {total_f} failed")
+    return 1 if total_f else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
