@@ -9,6 +9,7 @@
     build/venv/bin/python unittest/run_all.py [--layer 1|2|3] [-k PYTEST_EXPR]
 """
 import argparse
+import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -45,15 +46,31 @@ def layer_pytest(select):
     return p, (f if rc == 0 else max(f, 1))
 
 
-def layer_harness():
+def input_folder(yaml: Path) -> Path:
+    """Our own inputs live beside the YAML files; a YAML whose input_file is not there uses the
+    inputs of LAMMPS's own harness (unittest/force-styles/tests of the pinned source)."""
+    name = re.search(r"^input_file:\s*(\S+)", yaml.read_text(), re.M)
+    if name and not (yaml.parent / name.group(1)).exists():
+        return Path(lammps_paths()["LAMMPS_SRC"]) / "unittest" / "force-styles" / "tests"
+    return yaml.parent
+
+
+def harness_command(yaml: Path) -> list:
     build = Path(lammps_paths()["LAMMPS_BUILD"])
+    exe = build / ("test_fix_timestep" if yaml.name.startswith("fix-") else "test_pair_style")
+    return [str(exe), str(yaml), "-d", str(input_folder(yaml))]
+
+
+def layer_harness():
     folder = REPO / "unittest" / "force-styles"
+    work = RESULTS / "harness"
+    work.mkdir(parents=True, exist_ok=True)
     passed = failed = 0
     for yaml in sorted(folder.glob("*.yaml")):
-        exe = build / ("test_fix_timestep" if yaml.name.startswith("fix-") else "test_pair_style")
         xml = RESULTS / f"harness-{yaml.stem}.xml"
-        out = subprocess.run([str(exe), str(yaml), "-d", str(folder), f"--gtest_output=xml:{xml}"],
-                             cwd=RESULTS, env=run_env(), capture_output=True, text=True, timeout=600)
+        xml.unlink(missing_ok=True)
+        out = subprocess.run(harness_command(yaml) + [f"--gtest_output=xml:{xml}"],
+                             cwd=work, env=run_env(), capture_output=True, text=True, timeout=600)
         p, f = junit_counts(xml)
         if out.returncode != 0:
             f = max(f, 1)
