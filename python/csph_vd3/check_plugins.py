@@ -11,6 +11,7 @@ import sys
 
 from csph_vd3.paths import LMP, REPO, plugin_dir, run_env
 
+_LOAD_FAILURE = re.compile(r"^(?:Open of file .* failed.*|Plugin symbol lookup failure.*)$", re.M)
 _STYLE = re.compile(r'plugin\.style\s*=\s*"(\w+)"\s*;\s*plugin\.name\s*=\s*"([^"]+)"')
 
 
@@ -26,9 +27,9 @@ def loaded_styles() -> set:
                          capture_output=True, text=True, env=run_env(), timeout=60)
     if out.returncode != 0:
         raise RuntimeError(f"{LMP} failed (exit {out.returncode}):\n{out.stdout}\n{out.stderr}")
-    text = out.stdout + out.stderr
-    if "WARNING" in text and "plugin" in text.lower() and "could not" in text.lower():
-        raise RuntimeError("a plugin failed to load:\n" + text)
+    failed = _LOAD_FAILURE.findall(out.stdout + out.stderr)
+    if failed:  # LAMMPS only logs these (src/PLUGIN/plugin.cpp:100,113) and goes on
+        raise RuntimeError("a plugin failed to load:\n" + "\n".join(failed))
     return set(re.findall(r"^\s*\d+:\s*(\w+) style plugin (\S+)", out.stdout, re.M))
 
 

@@ -40,6 +40,13 @@ def test_missing_plugins_fail_loudly(tmp_path, monkeypatch):
         check_plugins.check()
 
 
+def test_broken_plugin_file_fails_loudly(tmp_path, monkeypatch):
+    (tmp_path / "brokenplugin.so").write_text("not a shared object")
+    monkeypatch.setenv("LAMMPS_PLUGIN_PATH", str(tmp_path))
+    with pytest.raises(RuntimeError, match="failed to load"):
+        check_plugins.loaded_styles()
+
+
 def test_exact_solution_matches_lammps_reference_file():
     # examples/PACKAGES/sph/shock_tube/exact_solution.dat puts the interface at x = 0; our runs use
     # x0 = 0.5 (midway between the last left and first right lattice plane), so shift by 0.5.
