@@ -1,0 +1,48 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CSPH & VD3 - LAMMPS plugins for shock physics
+   Copyright (2026) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License
+   version 2 (GPL-2.0), the license of LAMMPS.
+------------------------------------------------------------------------- */
+
+// Equation-of-state sub-models of CSPH (one per material, chosen per atom type by fix csph/eos).
+// Each gives P(rho, e) and the sound speed; the pair style never sees the material.
+
+#ifndef LMP_CSPH_EOS_H
+#define LMP_CSPH_EOS_H
+
+#include <cfloat>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+namespace CSPH {
+
+  class EOS {
+   public:
+    virtual ~EOS() = default;
+    // pressure and sound speed of a state; false if the state is outside the model's domain
+    virtual bool compute(double rho, double e, double &p, double &c) const = 0;
+    // specific internal energy of (rho, p): used by users to set initial states
+    virtual double energy(double rho, double p) const = 0;
+    virtual bool barotropic() const { return false; }    // true: no energy equation
+    std::string name;
+    std::vector<double> coeffs;    // as given, for the log and restarts
+    double s = 0.0;                // Us-up slope used by the impedance Riemann solver
+    double pfloor = -DBL_MAX;      // lowest contact pressure P* this material supports
+  };
+
+  // parse "model args..." starting at arg[0]; returns the model and sets nused to the
+  // number of words consumed; throws std::invalid_argument naming the bad word index
+  struct ParseError {
+    int iarg;
+    std::string msg;
+  };
+  std::unique_ptr<EOS> make_eos(const std::vector<std::string> &words, int &nused);
+  const std::vector<std::string> &eos_model_names();
+
+}    // namespace CSPH
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,77 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CSPH & VD3 - LAMMPS plugins for shock physics
+   Copyright (2026) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License
+   version 2 (GPL-2.0), the license of LAMMPS.
+------------------------------------------------------------------------- */
+
+// SPH kernels in q = r/h with support q < 2:  W(r) = A_d / h^d f(q),  dW/dr = -A_d / h^(d+1) g(q).
+// A_d normalises W to unit integral in d = 2, 3 dimensions.
+
+#ifndef LMP_CSPH_KERNEL_H
+#define LMP_CSPH_KERNEL_H
+
+#include <cmath>
+
+namespace LAMMPS_NS {
+namespace CSPH {
+
+  enum KernelType { WENDLAND_C2 = 0, WENDLAND_C4 = 1, CUBIC = 2 };
+
+  template <int K> struct Kernel;
+
+  // Wendland C2: (1 - q/2)^4 (1 + 2q)
+  template <> struct Kernel<WENDLAND_C2> {
+    static double norm(int dim) { return dim == 2 ? 7.0 / (4.0 * M_PI) : 21.0 / (16.0 * M_PI); }
+    static inline double f(double q)
+    {
+      const double a = 1.0 - 0.5 * q;
+      return a * a * a * a * (1.0 + 2.0 * q);
+    }
+    static inline double g(double q)
+    {
+      const double a = 1.0 - 0.5 * q;
+      return 5.0 * q * a * a * a;
+    }
+  };
+
+  // Wendland C4: (1 - q/2)^6 (1 + 3q + 35/12 q^2)
+  template <> struct Kernel<WENDLAND_C4> {
+    static double norm(int dim) { return dim == 2 ? 9.0 / (4.0 * M_PI) : 495.0 / (256.0 * M_PI); }
+    static inline double f(double q)
+    {
+      const double a = 1.0 - 0.5 * q;
+      const double a2 = a * a;
+      return a2 * a2 * a2 * (1.0 + 3.0 * q + (35.0 / 12.0) * q * q);
+    }
+    static inline double g(double q)
+    {
+      const double a = 1.0 - 0.5 * q;
+      const double a2 = a * a;
+      return (14.0 / 3.0) * q * (1.0 + 2.5 * q) * a2 * a2 * a;
+    }
+  };
+
+  // cubic B-spline (M4): 1 - 3/2 q^2 + 3/4 q^3 (q < 1), (2 - q)^3 / 4 (1 <= q < 2)
+  template <> struct Kernel<CUBIC> {
+    static double norm(int dim) { return dim == 2 ? 10.0 / (7.0 * M_PI) : 1.0 / M_PI; }
+    static inline double f(double q)
+    {
+      if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+      const double a = 2.0 - q;
+      return 0.25 * a * a * a;
+    }
+    static inline double g(double q)
+    {
+      if (q < 1.0) return 3.0 * q - 2.25 * q * q;
+      const double a = 2.0 - q;
+      return 0.75 * a * a;
+    }
+  };
+
+  constexpr double KERNEL_SUPPORT = 2.0;    // in units of h
+
+}    // namespace CSPH
+}    // namespace LAMMPS_NS
+
+#endif

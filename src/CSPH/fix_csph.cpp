@@ -1,0 +1,481 @@
+/* ----------------------------------------------------------------------
+   CSPH & VD3 - LAMMPS plugins for shock physics
+   Copyright (2026) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License
+   version 2 (GPL-2.0), the license of LAMMPS.
+------------------------------------------------------------------------- */
+
+// fix ID group csph [cfl C] [fcfl F] [dtmax X] [dtmin X] [adaptive yes|no]
+//                   [density continuity|summation]
+//
+// Time integration (kick-drift-kick on v, rho and the specific total energy E = e + v^2/2):
+//   initial_integrate: v += dt/2 a, E += dt/2 dE/dt, rho += dt/2 drho/dt, x += dt v
+//   pre_force:         rates are evaluated at the predicted state v + dt/2 a, rho + dt/2 drho/dt,
+//                      E + dt/2 dE/dt (second order, as fix sph's extrapolated velocity)
+//   final_integrate:   v += dt/2 a', E += dt/2 dE'/dt, rho += dt/2 drho'/dt
+// Integrating E rather than e makes the discrete total energy sum m E change only by the
+// pairwise antisymmetric rates, i.e. it is conserved to round-off.
+
+#include "fix_csph.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "csph_eos.h"
+#include "error.h"
+#include "fix_csph_eos.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "output.h"
+#include "pair_csph.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static const char *const STATE_NAMES[] = {"csph_rho", "csph_e", "csph_p", "csph_c", "csph_drho",
+                                          "csph_de"};
+
+FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), id_state(nullptr), nmax_eval(0), rho_p(nullptr), e_p(nullptr),
+    vp(nullptr), pair(nullptr), dt_first(0.0)
+{
+  const std::string units = update->unit_style;
+  if (units != "si" && units != "cgs" && units != "micro" && units != "nano" && units != "lj")
+    error->all(FLERR,
+               "Fix csph does not support units {}: use a consistent mechanical unit style "
+               "(si, cgs, micro, nano, lj)",
+               units);
+  if (modify->get_fix_by_style("^csph$").size() > 0)
+    error->all(FLERR, "Only one fix csph may be defined");
+
+  cfl = 0.3;
+  fcfl = 0.25;
+  dtmax = 0.0;
+  dtmin = 0.0;
+  adaptive = true;
+  summation_flag = false;
+  energy_flag = true;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string kw = arg[iarg];
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix csph " + kw, error);
+    if (kw == "cfl") {
+      cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (cfl <= 0.0 || cfl > 1.0) error->all(FLERR, iarg + 1, "Fix csph cfl must be in (0,1]");
+    } else if (kw == "fcfl") {
+      fcfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (fcfl <= 0.0) error->all(FLERR, iarg + 1, "Fix csph fcfl must be > 0");
+    } else if (kw == "dtmax") {
+      dtmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (dtmax <= 0.0) error->all(FLERR, iarg + 1, "Fix csph dtmax must be > 0");
+    } else if (kw == "dtmin") {
+      dtmin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (dtmin <= 0.0) error->all(FLERR, iarg + 1, "Fix csph dtmin must be > 0");
+    } else if (kw == "adaptive") {
+      adaptive = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (kw == "density") {
+      const std::string d = arg[iarg + 1];
+      if (d == "continuity")
+        summation_flag = false;
+      else if (d == "summation")
+        summation_flag = true;
+      else
+        error->all(FLERR, iarg + 1, "Unknown fix csph density option {}", d);
+    } else {
+      error->all(FLERR, iarg, "Unknown fix csph keyword {}", kw);
+    }
+    iarg += 2;
+  }
+
+  time_integrate = 1;
+  comm_forward = 6;
+  nevery = 1;
+}
+
+FixCSPH::~FixCSPH()
+{
+  if (id_state && modify->nfix) modify->delete_fix(id_state);
+  delete[] id_state;
+  memory->destroy(rho_p);
+  memory->destroy(e_p);
+  memory->destroy(vp);
+}
+
+/* ----------------------------------------------------------------------
+   the per-particle state lives in an internal fix property/atom: it migrates with atoms,
+   is written to restarts and data files and can be set with "set" and dumped
+------------------------------------------------------------------------- */
+
+void FixCSPH::post_constructor()
+{
+  id_state = utils::strdup(std::string(id) + "_CSPH_STATE");
+  std::string cmd = fmt::format("{} all property/atom", id_state);
+  for (const char *name : STATE_NAMES) cmd += fmt::format(" d_{}", name);
+  cmd += " d2_csph_acc 3 ghost no";
+  modify->add_fix(cmd);
+
+  int flag, cols;
+  irho = atom->find_custom("csph_rho", flag, cols);
+  ie = atom->find_custom("csph_e", flag, cols);
+  ip = atom->find_custom("csph_p", flag, cols);
+  ic = atom->find_custom("csph_c", flag, cols);
+  idrho = atom->find_custom("csph_drho", flag, cols);
+  ide = atom->find_custom("csph_de", flag, cols);
+  iacc = atom->find_custom("csph_acc", flag, cols);
+  if (irho < 0 || ie < 0 || ip < 0 || ic < 0 || idrho < 0 || ide < 0 || iacc < 0)
+    error->all(FLERR, "Fix csph could not create its per-atom state");
+}
+
+int FixCSPH::setmask()
+{
+  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
+}
+
+double *FixCSPH::rho() const { return atom->dvector[irho]; }
+double *FixCSPH::e() const { return atom->dvector[ie]; }
+double *FixCSPH::p() const { return atom->dvector[ip]; }
+double *FixCSPH::c() const { return atom->dvector[ic]; }
+double *FixCSPH::drho() const { return atom->dvector[idrho]; }
+double *FixCSPH::de() const { return atom->dvector[ide]; }
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPH::init()
+{
+  pair = dynamic_cast<PairCSPH *>(force->pair_match("^csph", 0));
+  if (!pair) error->all(FLERR, "Fix csph requires pair_style csph");
+
+  const int ntypes = atom->ntypes;
+  eos_type.assign(ntypes + 1, nullptr);
+  std::vector<std::string> owner(ntypes + 1);
+  for (auto *f : modify->get_fix_by_style("^csph/eos$")) {
+    auto *ef = dynamic_cast<FixCSPHEOS *>(f);
+    for (int t = ef->tlo; t <= ef->thi; t++) {
+      if (eos_type[t])
+        error->all(FLERR, "Atom type {} has two CSPH equations of state (fix {} and fix {})", t,
+                   owner[t], ef->id);
+      eos_type[t] = ef->model.get();
+      owner[t] = ef->id;
+    }
+  }
+
+  // every type that has atoms in the group needs an EOS
+  std::vector<int> have(ntypes + 1, 0), all(ntypes + 1, 0);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) have[atom->type[i]] = 1;
+  MPI_Allreduce(have.data(), all.data(), ntypes + 1, MPI_INT, MPI_MAX, world);
+  energy_flag = false;
+  s_type.assign(ntypes + 1, 0.0);
+  pfloor_type.assign(ntypes + 1, -DBL_MAX);
+  for (int t = 1; t <= ntypes; t++) {
+    if (all[t] && !eos_type[t])
+      error->all(FLERR, "Atom type {} has no CSPH equation of state: add a fix csph/eos", t);
+    if (eos_type[t]) {
+      if (!eos_type[t]->barotropic()) energy_flag = true;
+      s_type[t] = eos_type[t]->s;
+      pfloor_type[t] = eos_type[t]->pfloor;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPH::grow_eval()
+{
+  if (atom->nmax <= nmax_eval) return;
+  nmax_eval = atom->nmax;
+  memory->grow(rho_p, nmax_eval, "csph:rho_eval");
+  memory->grow(e_p, nmax_eval, "csph:e_eval");
+  memory->grow(vp, nmax_eval, 3, "csph:v_eval");
+}
+
+void FixCSPH::check_state(const double *rho, const double *e, const char *where)
+{
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    if (!summation_flag && !(rho[i] > 0.0))
+      error->one(FLERR,
+                 "CSPH {}: atom {} has density {} <= 0 (set d_csph_rho or read_data fix section)",
+                 where, atom->tag[i], rho[i]);
+    if (energy_flag && !(e[i] >= 0.0))
+      error->one(FLERR, "CSPH {}: atom {} has negative specific internal energy {} (d_csph_e)",
+                 where, atom->tag[i], e[i]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pressure and sound speed of the local atoms; a state outside the EOS domain stops the run
+------------------------------------------------------------------------- */
+
+void FixCSPH::eos_local(double *rho, double *e)
+{
+  double *p = this->p();
+  double *c = this->c();
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (eos_type[type[i]]->compute(rho[i], e[i], p[i], c[i])) continue;
+    std::string what;
+    double val;
+    if (!(rho[i] > 0.0)) {
+      what = "density";
+      val = rho[i];
+    } else if (energy_flag && !(e[i] >= 0.0)) {
+      what = "specific internal energy";
+      val = e[i];
+    } else if (!std::isfinite(p[i])) {
+      what = "pressure";
+      val = p[i];
+    } else {
+      what = fmt::format("state outside the {} domain (density)", eos_type[type[i]]->name);
+      val = rho[i];
+    }
+    error->one(FLERR, "CSPH non-physical state: atom {} at step {}: {} = {}", atom->tag[i],
+               update->ntimestep, what, val);
+  }
+}
+
+void FixCSPH::comm_state()
+{
+  comm->forward_comm(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPH::setup_pre_force(int)
+{
+  grow_eval();
+  double *rho = this->rho();
+  double *e = this->e();
+  double **v = atom->v;
+  check_state(rho, e, "initial state");
+  for (int i = 0; i < atom->nlocal; i++) {
+    rho_p[i] = rho[i];
+    e_p[i] = e[i];
+    vp[i][0] = v[i][0];
+    vp[i][1] = v[i][1];
+    vp[i][2] = v[i][2];
+  }
+  if (!summation_flag) {
+    eos_local(rho_p, e_p);
+    comm_state();
+  }
+}
+
+void FixCSPH::setup(int)
+{
+  if (summation_flag) {
+    // keep the summed density as the state
+    double *rho = this->rho();
+    for (int i = 0; i < atom->nlocal; i++) rho[i] = rho_p[i];
+  }
+  if (adaptive) choose_dt(true);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPH::initial_integrate(int)
+{
+  const double dt = update->dt;
+  const double dtf = 0.5 * dt;
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **acc = atom->darray[iacc];
+  double *rho = this->rho();
+  double *e = this->e();
+  const double *drho = this->drho();
+  const double *de = this->de();
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double minv = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
+    double ke = 0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    const double etot = e[i] + ke + dtf * de[i];
+    for (int k = 0; k < 3; k++) {
+      acc[i][k] = f[i][k] * minv;
+      v[i][k] += dtf * acc[i][k];
+    }
+    if (energy_flag) {
+      ke = 0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      e[i] = etot - ke;
+    }
+    if (!summation_flag) rho[i] += dtf * drho[i];
+    x[i][0] += dt * v[i][0];
+    x[i][1] += dt * v[i][1];
+    x[i][2] += dt * v[i][2];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   predicted state at t + dt for the rates; sent to ghosts
+------------------------------------------------------------------------- */
+
+void FixCSPH::pre_force(int)
+{
+  grow_eval();
+  const double dtf = 0.5 * update->dt;
+  double **v = atom->v;
+  double **acc = atom->darray[iacc];
+  const double *rho = this->rho();
+  const double *e = this->e();
+  const double *drho = this->drho();
+  const double *de = this->de();
+  const int *mask = atom->mask;
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < 3; k++) vp[i][k] = v[i][k] + dtf * acc[i][k];
+    rho_p[i] = summation_flag ? rho[i] : rho[i] + dtf * drho[i];
+    if (energy_flag) {
+      const double ke = 0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      const double kp = 0.5 * (vp[i][0] * vp[i][0] + vp[i][1] * vp[i][1] + vp[i][2] * vp[i][2]);
+      e_p[i] = e[i] + ke + dtf * de[i] - kp;
+    } else
+      e_p[i] = e[i];
+  }
+  if (!summation_flag) {
+    eos_local(rho_p, e_p);
+    comm_state();
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPH::final_integrate()
+{
+  const double dtf = 0.5 * update->dt;
+  double **v = atom->v;
+  double **f = atom->f;
+  double *rho = this->rho();
+  double *e = this->e();
+  const double *drho = this->drho();
+  const double *de = this->de();
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
+    double ke = 0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    const double etot = e[i] + ke + dtf * de[i];
+    v[i][0] += dtfm * f[i][0];
+    v[i][1] += dtfm * f[i][1];
+    v[i][2] += dtfm * f[i][2];
+    if (energy_flag) {
+      ke = 0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      e[i] = etot - ke;
+    }
+    if (!summation_flag) rho[i] += dtf * drho[i];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   P, c of the final state (what dumps show; checked), then the next time step
+------------------------------------------------------------------------- */
+
+void FixCSPH::end_of_step()
+{
+  eos_local(rho(), e());
+  if (adaptive) choose_dt(false);
+}
+
+void FixCSPH::choose_dt(bool first)
+{
+  const double *c = this->c();
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+
+  struct {
+    double dt;
+    int tag;
+  } mine{DBL_MAX, 0}, all{};
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double h = pair->h_type(type[i]);
+    const double vel = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    double dt = cfl * h / (c[i] + vel);
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    const double a = std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]) / m;
+    if (a > 0.0) dt = std::min(dt, fcfl * std::sqrt(h / a));
+    if (!(dt >= mine.dt)) {    // also catches NaN
+      mine.dt = dt;
+      mine.tag = (int) atom->tag[i];
+    }
+  }
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  double dt = all.dt;
+  if (dt == DBL_MAX) return;    // empty group
+  if (dtmax > 0.0) dt = std::min(dt, dtmax);
+  if (first && dt_first == 0.0) dt_first = dt;
+  const double collapse = dtmin > 0.0 ? dtmin : 1.0e-8 * dt_first;
+  if (!(dt >= collapse))
+    error->all(FLERR,
+               "CSPH non-physical state: time step collapsed to {} (< {}) at step {}, limited by "
+               "atom {}",
+               dt, collapse, update->ntimestep, all.tag);
+
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  const double *p = this->p();
+  const double *c = this->c();
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    buf[m++] = rho_p[j];
+    buf[m++] = p[j];
+    buf[m++] = c[j];
+    buf[m++] = vp[j][0];
+    buf[m++] = vp[j][1];
+    buf[m++] = vp[j][2];
+  }
+  return m;
+}
+
+void FixCSPH::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *p = this->p();
+  double *c = this->c();
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    rho_p[i] = buf[m++];
+    p[i] = buf[m++];
+    c[i] = buf[m++];
+    vp[i][0] = buf[m++];
+    vp[i][1] = buf[m++];
+    vp[i][2] = buf[m++];
+  }
+}
+
+double FixCSPH::memory_usage()
+{
+  return (double) nmax_eval * 5 * sizeof(double);
+}

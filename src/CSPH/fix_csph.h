@@ -1,0 +1,83 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CSPH & VD3 - LAMMPS plugins for shock physics
+   Copyright (2026) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License
+   version 2 (GPL-2.0), the license of LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(csph,FixCSPH);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_CSPH_H
+#define LMP_FIX_CSPH_H
+
+#include "fix.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+namespace CSPH {
+  class EOS;
+}
+
+// hub of CSPH: owns the per-particle state, integrates x, v, rho, e, calls the EOS,
+// chooses the time step and sends the state the pair style needs to ghosts
+class FixCSPH : public Fix {
+ public:
+  FixCSPH(class LAMMPS *, int, char **);
+  ~FixCSPH() override;
+  void post_constructor() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void pre_force(int) override;
+  void final_integrate() override;
+  void end_of_step() override;
+  void reset_dt() override {}
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  double memory_usage() override;
+
+  // state for the pair style (valid for local + ghost atoms after pre_force)
+  double *rho_eval() const { return rho_p; }
+  double *e_eval() const { return e_p; }
+  double *p() const;
+  double *c() const;
+  double **v_eval() const { return vp; }
+  double *drho() const;
+  double *de() const;
+  double *rho() const;
+  double *e() const;
+  bool energy_equation() const { return energy_flag; }
+  bool summation() const { return summation_flag; }
+  const std::vector<double> &shock_s() const { return s_type; }
+  const std::vector<double> &p_floor() const { return pfloor_type; }
+  void eos_local(double *rho, double *e);    // P, c of local atoms from (rho, e), checked
+  void comm_state();                         // rho_eval, P, c, v_eval to ghosts
+
+ private:
+  char *id_state;    // internal fix property/atom
+  int irho, ie, ip, ic, idrho, ide, iacc;
+  double cfl, fcfl, dtmax, dtmin, dt_collapse;
+  bool adaptive, summation_flag, energy_flag;
+  int nmax_eval;
+  double *rho_p, *e_p, **vp;
+  std::vector<CSPH::EOS *> eos_type;    // per atom type
+  std::vector<double> s_type, pfloor_type, h_type;
+  class PairCSPH *pair;
+  double dt_first;
+
+  void grow_eval();
+  void check_state(const double *rho, const double *e, const char *where);
+  void choose_dt(bool first);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,601 @@
+/* ----------------------------------------------------------------------
+   CSPH & VD3 - LAMMPS plugins for shock physics
+   Copyright (2026) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License
+   version 2 (GPL-2.0), the license of LAMMPS.
+------------------------------------------------------------------------- */
+
+// pair_style csph [kernel wendland/c2|wendland/c4|cubic] [solver acoustic|impedance|hllc]
+//                 [order 1|2] [limiter minmod|vanleer]
+// pair_coeff I J h
+//
+// For a pair (i,j), e = (x_j - x_i)/r, G = -dW/dr >= 0 (so grad_i W_ij = G e), w = 2 G/(rho_i rho_j):
+//   m_i dv_i/dt   = -w m_i m_j P*  e            (and the opposite on j)
+//   m_i dE_i/dt   = -w m_i m_j P* u*           (E = e + v^2/2; the opposite on j)
+//   drho_i/dt    +=  w rho_i^2 m_j (u_i - u*)
+//   drho_j/dt    +=  w rho_j^2 m_i (u* - u_j)
+// P* and u* = v*.e come from the Riemann problem along e; the tangential part of v* never enters
+// because grad W is along e. Pair terms are antisymmetric: momentum and total energy are
+// conserved to round-off.
+
+#include "pair_csph.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "csph_kernel.h"
+#include "csph_riemann.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_csph.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::CSPH;
+
+enum { COMM_RATES, COMM_RHO, COMM_GRAD };
+
+static const char *const KERNEL_NAMES[] = {"wendland/c2", "wendland/c4", "cubic"};
+static const char *const SOLVER_NAMES[] = {"acoustic", "impedance", "hllc"};
+static const char *const LIMITER_NAMES[] = {"none", "minmod", "vanleer"};
+
+PairCSPH::PairCSPH(LAMMPS *lmp) :
+    Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
+    comm_mode(COMM_RATES), nmax_grad(0), grho(nullptr), gp(nullptr), gc(nullptr), gv(nullptr)
+{
+  restartinfo = 1;
+  single_enable = 0;
+  no_virial_fdotr_compute = 0;
+  kernel = WENDLAND_C2;
+  solver = ACOUSTIC;
+  order = 1;
+  limiter = MINMOD;
+  comm_forward = 18;
+  comm_reverse = 18;
+}
+
+PairCSPH::~PairCSPH()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(h);
+    memory->destroy(hinv);
+    memory->destroy(gnorm);
+    memory->destroy(wnorm);
+  }
+  memory->destroy(grho);
+  memory->destroy(gp);
+  memory->destroy(gc);
+  memory->destroy(gv);
+}
+
+void PairCSPH::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(h, n, n, "pair:h");
+  memory->create(hinv, n, n, "pair:hinv");
+  memory->create(gnorm, n, n, "pair:gnorm");
+  memory->create(wnorm, n, n, "pair:wnorm");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string kw = arg[iarg];
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "pair_style csph " + kw, error);
+    const std::string val = arg[iarg + 1];
+    if (kw == "kernel") {
+      int k = -1;
+      for (int i = 0; i < 3; i++)
+        if (val == KERNEL_NAMES[i]) k = i;
+      if (k < 0)
+        error->all(FLERR, iarg + 1, "Unknown pair csph kernel {} (wendland/c2, wendland/c4, cubic)",
+                   val);
+      kernel = k;
+    } else if (kw == "solver") {
+      int s = -1;
+      for (int i = 0; i < 3; i++)
+        if (val == SOLVER_NAMES[i]) s = i;
+      if (s < 0)
+        error->all(FLERR, iarg + 1, "Unknown pair csph solver {} (acoustic, impedance, hllc)", val);
+      solver = s;
+    } else if (kw == "order") {
+      order = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (order != 1 && order != 2) error->all(FLERR, iarg + 1, "Pair csph order must be 1 or 2");
+    } else if (kw == "limiter") {
+      if (val == "minmod")
+        limiter = MINMOD;
+      else if (val == "vanleer")
+        limiter = VANLEER;
+      else
+        error->all(FLERR, iarg + 1, "Unknown pair csph limiter {} (minmod, vanleer)", val);
+    } else {
+      error->all(FLERR, iarg, "Unknown pair_style csph keyword {}", kw);
+    }
+    iarg += 2;
+  }
+}
+
+void PairCSPH::coeff(int narg, char **arg)
+{
+  if (narg != 3) error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff I J h");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double hh = utils::numeric(FLERR, arg[2], false, lmp);
+  if (!(hh > 0.0)) error->all(FLERR, 2, "Pair csph smoothing length h must be > 0, not {}", arg[2]);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      h[i][j] = hh;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+}
+
+void PairCSPH::init_style()
+{
+  auto hubs = modify->get_fix_by_style("^csph$");
+  if (hubs.empty()) error->all(FLERR, "Pair style csph requires fix csph");
+  hub = dynamic_cast<FixCSPH *>(hubs[0]);
+  neighbor->add_request(this);
+}
+
+double PairCSPH::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) h[i][j] = 0.5 * (h[i][i] + h[j][j]);    // mix by mean
+  const int dim = domain->dimension;
+  double a = 0.0;
+  if (kernel == WENDLAND_C2) a = Kernel<WENDLAND_C2>::norm(dim);
+  if (kernel == WENDLAND_C4) a = Kernel<WENDLAND_C4>::norm(dim);
+  if (kernel == CUBIC) a = Kernel<CUBIC>::norm(dim);
+  const double hh = h[i][j];
+  h[j][i] = hh;
+  hinv[i][j] = hinv[j][i] = 1.0 / hh;
+  wnorm[i][j] = wnorm[j][i] = a / std::pow(hh, dim);
+  gnorm[i][j] = gnorm[j][i] = a / std::pow(hh, dim + 1);
+  return KERNEL_SUPPORT * hh;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::grow_grad()
+{
+  if (atom->nmax <= nmax_grad) return;
+  nmax_grad = atom->nmax;
+  memory->grow(grho, nmax_grad, 3, "csph:grad_rho");
+  memory->grow(gp, nmax_grad, 3, "csph:grad_p");
+  memory->grow(gc, nmax_grad, 3, "csph:grad_c");
+  memory->grow(gv, nmax_grad, 9, "csph:grad_v");
+}
+
+PairCSPH::Loop PairCSPH::select_loop(bool energy) const
+{
+#define CSPH_E(R, S, K) (energy ? &PairCSPH::eval<R, S, K, 1> : &PairCSPH::eval<R, S, K, 0>)
+#define CSPH_K(R, S)                                                         \
+  (kernel == WENDLAND_C2 ? CSPH_E(R, S, WENDLAND_C2)                         \
+                         : (kernel == WENDLAND_C4 ? CSPH_E(R, S, WENDLAND_C4) \
+                                                  : CSPH_E(R, S, CUBIC)))
+#define CSPH_S(R) \
+  (solver == ACOUSTIC ? CSPH_K(R, ACOUSTIC) : (solver == IMPEDANCE ? CSPH_K(R, IMPEDANCE) : CSPH_K(R, HLLC)))
+  const int recon = (order == 1) ? FIRST : limiter;
+  if (recon == FIRST) return CSPH_S(FIRST);
+  if (recon == MINMOD) return CSPH_S(MINMOD);
+  return CSPH_S(VANLEER);
+#undef CSPH_S
+#undef CSPH_K
+#undef CSPH_E
+}
+
+void PairCSPH::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  const int nall = atom->nlocal + atom->nghost;
+  double *drho = hub->drho();
+  double *de = hub->de();
+  memset(drho, 0, sizeof(double) * nall);
+  memset(de, 0, sizeof(double) * nall);
+
+  if (hub->summation()) {
+    if (kernel == WENDLAND_C2) density_sum<WENDLAND_C2>();
+    if (kernel == WENDLAND_C4) density_sum<WENDLAND_C4>();
+    if (kernel == CUBIC) density_sum<CUBIC>();
+  }
+  if (order == 2) {
+    grow_grad();
+    if (kernel == WENDLAND_C2) gradients<WENDLAND_C2>();
+    if (kernel == WENDLAND_C4) gradients<WENDLAND_C4>();
+    if (kernel == CUBIC) gradients<CUBIC>();
+  }
+
+  (this->*select_loop(hub->energy_equation()))();
+
+  if (force->newton_pair) {
+    comm_mode = COMM_RATES;
+    comm->reverse_comm(this, 2);
+  }
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   density by summation, then P, c from the hub and the state to ghosts
+------------------------------------------------------------------------- */
+
+template <int KERNEL> void PairCSPH::density_sum()
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton = force->newton_pair;
+  double *rho = hub->rho_eval();
+  const double f0 = Kernel<KERNEL>::f(0.0);
+
+  for (int i = 0; i < nall; i++) rho[i] = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    const int t = type[i];
+    rho[i] = (rmass ? rmass[i] : mass[t]) * wnorm[t][t] * f0;
+  }
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int itype = type[i];
+    const double mi = rmass ? rmass[i] : mass[itype];
+    const int *jlist = list->firstneigh[i];
+    double rhoi = 0.0;
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsq[itype][jtype]) continue;
+      const double w = wnorm[itype][jtype] * Kernel<KERNEL>::f(std::sqrt(rsq) * hinv[itype][jtype]);
+      rhoi += (rmass ? rmass[j] : mass[jtype]) * w;
+      if (newton || j < nlocal) rho[j] += mi * w;
+    }
+    rho[i] += rhoi;
+  }
+  if (newton) {
+    comm_mode = COMM_RHO;
+    comm->reverse_comm(this, 1);
+  }
+  double *rs = hub->rho();
+  for (int i = 0; i < nlocal; i++) rs[i] = rho[i];
+  hub->eos_local(rho, hub->e_eval());
+  hub->comm_state();
+}
+
+/* ----------------------------------------------------------------------
+   particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of rho, P, c, v
+------------------------------------------------------------------------- */
+
+template <int KERNEL> void PairCSPH::gradients()
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton = force->newton_pair;
+  const double *rho = hub->rho_eval();
+  const double *p = hub->p();
+  const double *c = hub->c();
+  double **v = hub->v_eval();
+
+  for (int i = 0; i < nall; i++) {
+    for (int k = 0; k < 3; k++) grho[i][k] = gp[i][k] = gc[i][k] = 0.0;
+    for (int k = 0; k < 9; k++) gv[i][k] = 0.0;
+  }
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int itype = type[i];
+    const double voli = (rmass ? rmass[i] : mass[itype]) / rho[i];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsq[itype][jtype]) continue;
+      const double r = std::sqrt(rsq);
+      // G/r times (x_j - x_i) = grad_i W_ij
+      const double gr = gnorm[itype][jtype] * Kernel<KERNEL>::g(r * hinv[itype][jtype]) / r;
+      const double gw[3] = {gr * dx, gr * dy, gr * dz};
+      const double volj = (rmass ? rmass[j] : mass[jtype]) / rho[j];
+      const double drho = rho[j] - rho[i], dp = p[j] - p[i], dc = c[j] - c[i];
+      const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
+      const bool jown = newton || j < nlocal;
+      for (int a = 0; a < 3; a++) {
+        grho[i][a] += volj * drho * gw[a];
+        gp[i][a] += volj * dp * gw[a];
+        gc[i][a] += volj * dc * gw[a];
+        for (int b = 0; b < 3; b++) gv[i][3 * a + b] += volj * dv[b] * gw[a];
+        if (jown) {
+          // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
+          grho[j][a] += voli * drho * gw[a];
+          gp[j][a] += voli * dp * gw[a];
+          gc[j][a] += voli * dc * gw[a];
+          for (int b = 0; b < 3; b++) gv[j][3 * a + b] += voli * dv[b] * gw[a];
+        }
+      }
+    }
+  }
+  comm_mode = COMM_GRAD;
+  if (newton) comm->reverse_comm(this, 18);
+  comm->forward_comm(this, 18);
+}
+
+/* ----------------------------------------------------------------------
+   slope limiters on the half-distance change s of a pair, d = (f_j - f_i)/2
+------------------------------------------------------------------------- */
+
+template <int RECON> static inline double limit(double s, double d);
+template <> inline double limit<PairCSPH::MINMOD>(double s, double d)
+{
+  if (s * d <= 0.0) return 0.0;
+  return std::fabs(s) < std::fabs(d) ? s : d;
+}
+template <> inline double limit<PairCSPH::VANLEER>(double s, double d)
+{
+  if (s * d <= 0.0) return 0.0;
+  return 2.0 * s * d / (s + d);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int RECON, int SOLVER, int KERNEL, int ENERGY> void PairCSPH::eval()
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int newton = force->newton_pair;
+  const double *rho = hub->rho_eval();
+  const double *p = hub->p();
+  const double *c = hub->c();
+  double **v = hub->v_eval();
+  double *drho = hub->drho();
+  double *de = hub->de();
+  const double *s_type = hub->shock_s().data();
+  const double *pfloor = hub->p_floor().data();
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const double rhoi = rho[i], pi = p[i], ci = c[i];
+    const double mi = rmass ? rmass[i] : mass[itype];
+    const int *jlist = list->firstneigh[i];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
+
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double dx = x[j][0] - xi, dy = x[j][1] - yi, dz = x[j][2] - zi;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsq[itype][jtype]) continue;
+      const double r = std::sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const double ex = dx * rinv, ey = dy * rinv, ez = dz * rinv;
+      const double G = gnorm[itype][jtype] * Kernel<KERNEL>::g(r * hinv[itype][jtype]);
+      const double ui = vxi * ex + vyi * ey + vzi * ez;
+      const double uj = v[j][0] * ex + v[j][1] * ey + v[j][2] * ez;
+      const double rhoj = rho[j];
+
+      State L{rhoi, ui, pi, ci}, R{rhoj, uj, p[j], c[j]};
+      const double pf = pfloor[itype] > pfloor[jtype] ? pfloor[itype] : pfloor[jtype];
+      if constexpr (RECON != FIRST) {
+        // reconstruct rho, u, P, c to the pair midpoint; keep first order if non-physical
+        const double hr = 0.5 * r;
+        const double *gi, *gj;
+        gi = grho[i], gj = grho[j];
+        const double dr = 0.5 * (rhoj - rhoi);
+        const double rl = rhoi + limit<RECON>(hr * (gi[0] * ex + gi[1] * ey + gi[2] * ez), dr);
+        const double rr = rhoj - limit<RECON>(hr * (gj[0] * ex + gj[1] * ey + gj[2] * ez), dr);
+        gi = gp[i], gj = gp[j];
+        const double dp = 0.5 * (p[j] - pi);
+        const double pl = pi + limit<RECON>(hr * (gi[0] * ex + gi[1] * ey + gi[2] * ez), dp);
+        const double pr = p[j] - limit<RECON>(hr * (gj[0] * ex + gj[1] * ey + gj[2] * ez), dp);
+        gi = gc[i], gj = gc[j];
+        const double dc = 0.5 * (c[j] - ci);
+        const double cl = ci + limit<RECON>(hr * (gi[0] * ex + gi[1] * ey + gi[2] * ez), dc);
+        const double cr = c[j] - limit<RECON>(hr * (gj[0] * ex + gj[1] * ey + gj[2] * ez), dc);
+        gi = gv[i], gj = gv[j];
+        const double e3[3] = {ex, ey, ez};
+        double si = 0.0, sj = 0.0;
+        for (int a = 0; a < 3; a++)
+          for (int b = 0; b < 3; b++) {
+            si += e3[a] * gi[3 * a + b] * e3[b];
+            sj += e3[a] * gj[3 * a + b] * e3[b];
+          }
+        const double du = 0.5 * (uj - ui);
+        const double ul = ui + limit<RECON>(hr * si, du);
+        const double ur = uj - limit<RECON>(hr * sj, du);
+        if (rl > 0.0 && rr > 0.0 && cl >= 0.0 && cr >= 0.0 && pl >= pf && pr >= pf) {
+          L = State{rl, ul, pl, cl};
+          R = State{rr, ur, pr, cr};
+        }
+      }
+
+      double ps, us;
+      Riemann<SOLVER>::solve(L, R, s_type[itype], s_type[jtype], ps, us);
+      if (ps < pf) ps = pf;
+
+      const double mj = rmass ? rmass[j] : mass[jtype];
+      const double w = 2.0 * G / (rhoi * rhoj);
+      const double fp = w * mi * mj * ps;
+      fxi -= fp * ex;
+      fyi -= fp * ey;
+      fzi -= fp * ez;
+      drhoi += w * rhoi * rhoi * mj * (ui - us);
+      if (ENERGY) dei -= w * mj * ps * us;
+      if (newton || j < nlocal) {
+        f[j][0] += fp * ex;
+        f[j][1] += fp * ey;
+        f[j][2] += fp * ez;
+        drho[j] += w * rhoj * rhoj * mi * (us - uj);
+        if (ENERGY) de[j] += w * mi * ps * us;
+      }
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    drho[i] += drhoi;
+    if (ENERGY) de[i] += dei;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairCSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    for (int a = 0; a < 3; a++) {
+      buf[m++] = grho[j][a];
+      buf[m++] = gp[j][a];
+      buf[m++] = gc[j][a];
+    }
+    for (int a = 0; a < 9; a++) buf[m++] = gv[j][a];
+  }
+  return m;
+}
+
+void PairCSPH::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    for (int a = 0; a < 3; a++) {
+      grho[i][a] = buf[m++];
+      gp[i][a] = buf[m++];
+      gc[i][a] = buf[m++];
+    }
+    for (int a = 0; a < 9; a++) gv[i][a] = buf[m++];
+  }
+}
+
+int PairCSPH::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  const double *drho = hub->drho();
+  const double *de = hub->de();
+  const double *rho = hub->rho_eval();
+  for (int i = first; i < first + n; i++) {
+    if (comm_mode == COMM_RATES) {
+      buf[m++] = drho[i];
+      buf[m++] = de[i];
+    } else if (comm_mode == COMM_RHO) {
+      buf[m++] = rho[i];
+    } else {
+      for (int a = 0; a < 3; a++) {
+        buf[m++] = grho[i][a];
+        buf[m++] = gp[i][a];
+        buf[m++] = gc[i][a];
+      }
+      for (int a = 0; a < 9; a++) buf[m++] = gv[i][a];
+    }
+  }
+  return m;
+}
+
+void PairCSPH::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  double *drho = hub->drho();
+  double *de = hub->de();
+  double *rho = hub->rho_eval();
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    if (comm_mode == COMM_RATES) {
+      drho[j] += buf[m++];
+      de[j] += buf[m++];
+    } else if (comm_mode == COMM_RHO) {
+      rho[j] += buf[m++];
+    } else {
+      for (int a = 0; a < 3; a++) {
+        grho[j][a] += buf[m++];
+        gp[j][a] += buf[m++];
+        gc[j][a] += buf[m++];
+      }
+      for (int a = 0; a < 9; a++) gv[j][a] += buf[m++];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::write_restart_settings(FILE *fp)
+{
+  fwrite(&kernel, sizeof(int), 1, fp);
+  fwrite(&solver, sizeof(int), 1, fp);
+  fwrite(&order, sizeof(int), 1, fp);
+  fwrite(&limiter, sizeof(int), 1, fp);
+}
+
+void PairCSPH::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &kernel, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &solver, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &order, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &limiter, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&kernel, 1, MPI_INT, 0, world);
+  MPI_Bcast(&solver, 1, MPI_INT, 0, world);
+  MPI_Bcast(&order, 1, MPI_INT, 0, world);
+  MPI_Bcast(&limiter, 1, MPI_INT, 0, world);
+}
+
+void PairCSPH::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) fwrite(&h[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void PairCSPH::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (comm->me == 0) utils::sfread(FLERR, &h[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&h[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+double PairCSPH::memory_usage()
+{
+  return (double) nmax_grad * 18 * sizeof(double);
+}
