@@ -100,3 +100,10 @@ def loop_stats(stdout):
     steps = sum(int(h[2]) for h in hits)
     mem = _MEM.findall(stdout)
     return wall, steps, int(hits[-1][3]), int(hits[-1][1]), float(mem[-1]) if mem else 0.0
+
+
+def final_time(stdout, default):
+    """Simulated time at the end: the 'CASE_FINAL_TIME' line adaptive-step inputs print (fix
+    halt ends the run between thermo lines), else the nominal end time of fixed-step runs."""
+    hits = re.findall(r"^CASE_FINAL_TIME (\S+)", stdout, re.M)
+    return float(hits[-1]) if hits else float(default)

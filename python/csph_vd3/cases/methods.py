@@ -26,6 +26,7 @@ class Method:
     name = "?"
     atom_style = "atomic"
     adaptive = False
+    support = 4.0  # default kernel support radius in spacings
 
     def preamble(self, dim):
         return f"units lj\ndimension {dim}\natom_style {self.atom_style}\n"
@@ -54,10 +55,13 @@ class Method:
 class LammpsSPH(Method):
     """LAMMPS SPH: Lucy kernel with cut-off `support`*dx, summation density every step,
     Monaghan artificial viscosity alpha (0.75 as in examples/PACKAGES/sph/shock_tube),
-    fixed time step dt = cfl * dx / max(|u| + c) (cfl 0.1; the example runs at 0.06)."""
+    fixed time step dt = cfl * dx / max(|u| + c) with cfl 0.3 (the example runs at 0.06;
+    on Sod, 123 and the collision the L1 errors at 0.1, 0.2, 0.3 and 0.4 agree to a few %, so
+    0.3 is not a handicap in the work-precision comparison)."""
     name = "lammps-sph"
     atom_style = "sph"
-    cfl = 0.1
+    cfl = 0.3
+    support = 4.0  # as in examples/PACKAGES/sph/shock_tube
 
     def __init__(self, alpha=0.75):
         self.alpha = alpha
@@ -66,24 +70,24 @@ class LammpsSPH(Method):
         for m in mats.values():
             if abs(m.gamma - 1.4) > 1e-12 or m.eos:
                 raise ValueError("LAMMPS pair sph/idealgas has gamma = 1.4 hard-coded")
-        return "".join(f"mass {t} {m.mass!r}\n" for t, m in mats.items())
+        return "".join(f"mass {t} {float(m.mass)!r}\n" for t, m in mats.items())
 
     def set_state(self, select, rho, e, mass):
         # LAMMPS SPH stores the internal energy per particle (esph = m e)
-        return f"set {select} sph/rho {rho!r}\nset {select} sph/e {mass * e!r}\n"
+        return f"set {select} sph/rho {float(rho)!r}\nset {select} sph/e {float(mass * e)!r}\n"
 
     def physics(self, dx, support, dim):
         H = support * dx
         return (f"pair_style hybrid/overlay sph/rhosum 1 sph/idealgas\n"
-                f"pair_coeff * * sph/rhosum {H!r}\n"
-                f"pair_coeff * * sph/idealgas {self.alpha!r} {H!r}\n"
+                f"pair_coeff * * sph/rhosum {float(H)!r}\n"
+                f"pair_coeff * * sph/idealgas {float(self.alpha)!r} {float(H)!r}\n"
                 "compute rho all sph/rho/atom\ncompute e all sph/e/atom\n"
-                f"neighbor {0.25 * H!r} bin\nneigh_modify every 1 delay 0 check yes\n"
+                f"neighbor {float(0.25 * H)!r} bin\nneigh_modify every 1 delay 0 check yes\n"
                 "fix integrate all sph\n")
 
     def run(self, t_end, dt):
         n = max(1, int(np.ceil(t_end / dt)))
-        return (f"timestep {t_end / n!r}\nthermo {max(1, n // 10)}\n"
+        return (f"timestep {float(t_end / n)!r}\nthermo {max(1, n // 10)}\n"
                 f"thermo_style custom step time cpu\nrun {n}\n")
 
     def dump(self):
@@ -101,6 +105,7 @@ class CSPH(Method):
     stopped by fix halt once the simulated time reaches t_end."""
     atom_style = "atomic"
     adaptive = True
+    support = 2.4  # h = 1.2 dx, the CSPH default resolution (support 2h)
 
     def __init__(self, order=1, solver="acoustic", limiter=None, kernel="wendland/c2",
                  kernel_radius=2.0, cfl=0.3, density="continuity"):
@@ -109,30 +114,33 @@ class CSPH(Method):
         self.name = f"csph-o{order}-{solver}" + (f"-{limiter}" if limiter else "")
 
     def materials(self, mats):
-        out = "".join(f"mass {t} {m.mass!r}\n" for t, m in mats.items())
-        out += f"fix hub all csph cfl {self.cfl!r} density {self.density}\n"
+        out = "".join(f"mass {t} {float(m.mass)!r}\n" for t, m in mats.items())
+        out += f"fix hub all csph cfl {float(self.cfl)!r} density {self.density}\n"
         for t, m in mats.items():
-            model = m.eos or f"ideal/gas {m.gamma!r}"
+            model = m.eos or f"ideal/gas {float(m.gamma)!r}"
+            if self.solver == "impedance" and not m.eos:
+                # strong-shock limit of the ideal-gas Hugoniot: Us = c + (gamma+1)/2 up
+                model += f" s {float(0.5 * (m.gamma + 1.0))!r}"
             out += f"fix eos{t} all csph/eos {t} {model}\n"
         return out
 
     def set_state(self, select, rho, e, mass):
-        return f"set {select} d_csph_rho {rho!r}\nset {select} d_csph_e {e!r}\n"
+        return f"set {select} d_csph_rho {float(rho)!r}\nset {select} d_csph_e {float(e)!r}\n"
 
     def physics(self, dx, support, dim):
         h = support * dx / self.kernel_radius
         order = f"order {self.order}" + (f" limiter {self.limiter}" if self.limiter else "")
         return (f"pair_style csph kernel {self.kernel} solver {self.solver} {order}\n"
-                f"pair_coeff * * {h!r}\n"
-                f"neighbor {0.25 * support * dx!r} bin\nneigh_modify every 1 delay 0 check yes\n")
+                f"pair_coeff * * {float(h)!r}\n"
+                f"neighbor {float(0.25 * support * dx)!r} bin\nneigh_modify every 1 delay 0 check yes\n")
 
     def run(self, t_end, dt):
         # dt: the fixed-step estimate; the run may take up to ~cfl/0.1 times fewer steps
         nmax = int(50 * np.ceil(t_end / dt)) + 1000
-        return (f"timestep {dt!r}\nvariable tnow equal time\n"
-                f"fix stop all halt 1 v_tnow >= {t_end!r} error continue\n"
+        return (f"timestep {float(dt)!r}\nvariable tnow equal time\n"
+                f"fix stop all halt 1 v_tnow >= {float(t_end)!r} error continue\n"
                 f"thermo {max(1, nmax // 500)}\nthermo_style custom step time dt cpu\n"
-                f"run {nmax}\n")
+                f"run {nmax}\nprint \"CASE_FINAL_TIME $(time:%.17g)\"\n")
 
     def dump(self):
         return ("write_dump all custom final.dump id type mass x y z vx vy vz "

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from csph_vd3.cases.measure import Measurement, l1, loop_stats, read_dump, run_input
+from csph_vd3.cases.measure import Measurement, final_time, l1, loop_stats, read_dump, run_input
 from csph_vd3.cases.methods import Material, method as get_method
 from csph_vd3.riemann_exact import TORO_TESTS, State, sample, wave_speeds
 
@@ -73,7 +73,8 @@ def geometry(spec: RiemannSpec, resolution: int, support: float):
     return spec.x0 - nl * dx, spec.x0 + nr * dx, dx
 
 
-def input_text(spec: RiemannSpec, meth, resolution: int, support=4.0, dim=2):
+def input_text(spec: RiemannSpec, meth, resolution: int, support=None, dim=2):
+    support = support or meth.support
     xlo, xhi, dx = geometry(spec, resolution, support)
     w = STRIP_ROWS * dx
     g = spec.gamma
@@ -82,23 +83,23 @@ def input_text(spec: RiemannSpec, meth, resolution: int, support=4.0, dim=2):
     # lattice points sit at (i + origin) dx from 0: put them at x0 + (k + 1/2) dx
     ox = (spec.x0 / dx + 0.5) % 1.0
     ox = 0.0 if min(ox, 1.0 - ox) < 1e-9 else ox
-    origin = f"{ox!r} 0.5 0.0" if dim == 2 else f"{ox!r} 0.5 0.5"
+    origin = f"{float(ox)!r} 0.5 0.0" if dim == 2 else f"{float(ox)!r} 0.5 0.5"
     lat = "sq" if dim == 2 else "sc"
     out = [meth.preamble(dim),
            "boundary s p p\n",
-           f"region box block {xlo!r} {xhi!r} 0.0 {w!r} {zlo!r} {zhi!r} units box\n",
+           f"region box block {float(xlo)!r} {float(xhi)!r} 0.0 {float(w)!r} {float(zlo)!r} {float(zhi)!r} units box\n",
            "create_box 2 box\n",
            # lj units: the lattice scale is a number density, spacing = scale^(-1/dim)
-           f"lattice {lat} {dx ** (-dim)!r} origin {origin}\n",
+           f"lattice {lat} {float(dx ** (-dim))!r} origin {origin}\n",
            "create_atoms 1 box\n",
-           f"region right block {spec.x0!r} EDGE EDGE EDGE EDGE EDGE units box\n",
+           f"region right block {float(spec.x0)!r} EDGE EDGE EDGE EDGE EDGE units box\n",
            "set region right type 2\n",
            meth.materials(mats)]
     for t, s in ((1, spec.left), (2, spec.right)):
         e = s.p / ((g - 1.0) * s.rho)
         out.append(meth.set_state(f"type {t}", s.rho, e, mats[t].mass))
         if s.u != 0.0:
-            out.append(f"set type {t} vx {s.u!r}\n")
+            out.append(f"set type {t} vx {float(s.u)!r}\n")
     out.append(meth.physics(dx, support, dim))
     out.append("fix quasi1d all setforce NULL 0.0 0.0\n")
     dt = meth.cfl * dx / max_signal_speed(spec) if not meth.adaptive else \
@@ -108,18 +109,18 @@ def input_text(spec: RiemannSpec, meth, resolution: int, support=4.0, dim=2):
     return "".join(out), mats
 
 
-def run(case: str, method="lammps-sph", resolution=100, support=4.0, dim=2, nprocs=1,
+def run(case: str, method="lammps-sph", resolution=100, support=None, dim=2, nprocs=1,
         cwd=None, keep_log=False) -> Measurement:
     """Run Riemann case `case` (key of RIEMANN) with `method` at `resolution` particles per
     unit length; return the Measurement (L1 of rho, u, p over the window, loop wall time...)."""
     spec = RIEMANN[case]
     meth = get_method(method) if isinstance(method, str) else method
+    support = support or meth.support
     text, mats = input_text(spec, meth, resolution, support, dim)
     res, folder, pwall = run_input(text, nprocs=nprocs, cwd=cwd)
     wall, steps, natoms, np_, mem = loop_stats(res.stdout)
     st = meth.state(read_dump(folder / "final.dump"), mats)
-    t_final = float(res.thermo[-1][-1]["Time"]) if res.thermo and "Time" in res.thermo[-1][-1] \
-        else spec.t_end
+    t_final = final_time(res.stdout, spec.t_end)
     order = np.argsort(st["x"], kind="stable")
     x, rho, u, p = (st[k][order] for k in ("x", "rho", "vx", "p"))
     vol = st["m"][order] / rho

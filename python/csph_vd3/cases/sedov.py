@@ -1,0 +1,79 @@
+"""Sedov-Taylor blast in 2-D (cylindrical), gamma = 1.4: periodic square [-1, 1]^2, rho0 = 1,
+cold background (e0 = 1e-5), E = 1 per unit length deposited as internal energy, evenly, in the
+particles with r < 2 dx (12 particles: the lattice is centred on the origin), run to t = 0.4865
+where the exact shock radius is R = xi0 (E t^2 / rho0)^(1/4) = 0.70 (xi0 = 1.00402).
+Measured: 'R' = |R_num/R - 1|, with R_num where the radially binned density, outward of its
+peak, falls through the half height between the peak and rho0; and L1 errors of rho, u_r, p
+against the self-similar profile (python/csph_vd3/exact/sedov.py) for r <= 0.9."""
+import numpy as np
+
+from csph_vd3.cases.lattice import box_lattice, lattice_points, radial_bins
+from csph_vd3.cases.measure import Measurement, final_time, l1, loop_stats, read_dump, run_input
+from csph_vd3.cases.methods import method as get_method
+from csph_vd3.exact import sedov as exact
+
+GAMMA = 1.4
+E_BLAST = 1.0
+E0 = 1e-5
+R_DEP = 2.0  # deposit radius in spacings
+R_TARGET = 0.70
+T_END = (R_TARGET / exact.xi0(2, GAMMA)) ** 2 * np.sqrt(1.0 / E_BLAST)
+WINDOW = 0.9
+CASES = {"sedov": 2}
+
+
+def input_text(case, meth, resolution, support=None):
+    support = support or meth.support
+    dx = 1.0 / resolution
+    lo, hi = (-1.0, -1.0), (1.0, 1.0)
+    text, mats = box_lattice(meth, lo, hi, dx, "p p p", 1.0, GAMMA)
+    X, Y = lattice_points(lo, hi, dx)
+    n_hot = int(np.sum(np.hypot(X, Y) < R_DEP * dx))
+    m = mats[1].mass
+    e_hot = E_BLAST / (n_hot * m) + E0
+    c_hot = np.sqrt(GAMMA * (GAMMA - 1.0) * e_hot)
+    body = [text, meth.set_state("type 1", 1.0, E0, m),
+            f"region hot cylinder z 0.0 0.0 {float(R_DEP * dx)!r} EDGE EDGE side in units box\n",
+            meth.set_state("region hot", 1.0, e_hot, m),
+            meth.physics(dx, support, 2),
+            meth.run(T_END, (meth.cfl if not meth.adaptive else 0.1) * dx / c_hot), meth.dump()]
+    return "".join(body), mats, n_hot
+
+
+def shock_radius(r, rho, vol, dr):
+    c, rb = radial_bins(r, rho, vol, dr, WINDOW)
+    k = int(np.argmax(rb))
+    half = 0.5 * (rb[k] + 1.0)
+    for j in range(k, len(rb) - 1):
+        if rb[j] >= half > rb[j + 1]:
+            return float(c[j] + (rb[j] - half) / (rb[j] - rb[j + 1]) * (c[j + 1] - c[j]))
+    return float("nan")
+
+
+def run(case="sedov", method="csph-o1-acoustic", resolution=40, support=None, nprocs=1,
+        cwd=None, keep_log=False) -> Measurement:
+    meth = get_method(method) if isinstance(method, str) else method
+    text, mats, n_hot = input_text(case, meth, resolution, support)
+    res, folder, pwall = run_input(text, nprocs=nprocs, cwd=cwd)
+    wall, steps, natoms, np_, mem = loop_stats(res.stdout)
+    st = meth.state(read_dump(folder / "final.dump"), mats)
+    t = final_time(res.stdout, T_END)
+    r = np.hypot(st["x"], st["y"])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ur = np.where(r > 0, (st["vx"] * st["x"] + st["vy"] * st["y"]) / r, 0.0)
+    rex, uex, pex = exact.sample(r, t, E=E_BLAST, d=2, gamma=GAMMA)
+    vol = st["m"] / st["rho"]
+    win = r <= WINDOW
+    R_ex = exact.shock_radius(t, E=E_BLAST, d=2, gamma=GAMMA)
+    R_num = shock_radius(r, st["rho"], vol, 1.0 / resolution)
+    errs = {"R": abs(R_num / R_ex - 1.0),
+            "rho": l1(st["rho"][win], rex[win], vol[win]),
+            "u": l1(ur[win], uex[win], vol[win]),
+            "p": l1(st["p"][win], pex[win], vol[win])}
+    order = np.argsort(r, kind="stable")
+    prof = {"x": r[order], "rho": st["rho"][order], "u": ur[order], "p": st["p"][order],
+            "rho_ex": rex[order], "u_ex": uex[order], "p_ex": pex[order]}
+    return Measurement(case, meth.name, resolution, natoms, steps, wall, errs, t, nprocs=np_,
+                       process_wall=pwall, memory_mb=mem, profile=prof,
+                       extra={"R_num": R_num, "R_exact": R_ex, "n_hot": n_hot},
+                       log=res.stdout if keep_log else "")
