@@ -35,6 +35,12 @@ class StiffenedGas : public EOS {
     return (rho > 0.0) && (e >= 0.0) && std::isfinite(p);
   }
   double energy(double rho, double p) const override { return (p + g * pinf) / ((g - 1.0) * rho); }
+  bool gas(double &gamma, double &p_inf) const override
+  {
+    gamma = g;
+    p_inf = pinf;
+    return true;
+  }
 };
 
 // barotropic Tait: P = p0 + (rho0 c0^2 / g) ((rho/rho0)^g - 1) ; c^2 = c0^2 (rho/rho0)^(g-1)

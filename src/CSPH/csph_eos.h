@@ -27,6 +27,8 @@ namespace CSPH {
     // specific internal energy of (rho, p): used by users to set initial states
     virtual double energy(double rho, double p) const = 0;
     virtual bool barotropic() const { return false; }    // true: no energy equation
+    // stiffened-gas parameters (ideal gas: pinf = 0), for the exact Riemann solver
+    virtual bool gas(double &, double &) const { return false; }
     std::string name;
     std::vector<double> coeffs;    // as given, for the log and restarts
     double s = 0.0;                // Us-up slope used by the impedance Riemann solver

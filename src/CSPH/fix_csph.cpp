@@ -172,6 +172,7 @@ void FixCSPH::init()
   energy_flag = false;
   s_type.assign(ntypes + 1, 0.0);
   pfloor_type.assign(ntypes + 1, -DBL_MAX);
+  gas_type_.assign(ntypes + 1, CSPH::Gas{1.4, 0.0});
   for (int t = 1; t <= ntypes; t++) {
     if (all[t] && !eos_type[t])
       error->all(FLERR, "Atom type {} has no CSPH equation of state: add a fix csph/eos", t);
@@ -179,6 +180,9 @@ void FixCSPH::init()
       if (!eos_type[t]->barotropic()) energy_flag = true;
       s_type[t] = eos_type[t]->s;
       pfloor_type[t] = eos_type[t]->pfloor;
+      if (!eos_type[t]->gas(gas_type_[t].g, gas_type_[t].pinf) && !need_gas.empty())
+        error->all(FLERR, "{} requires ideal/gas or stiffened/gas for every type: type {} uses {}",
+                   need_gas, t, eos_type[t]->name);
     }
   }
 }

@@ -14,13 +14,17 @@ FixStyle(csph,FixCSPH);
 #ifndef LMP_FIX_CSPH_H
 #define LMP_FIX_CSPH_H
 
+#include "csph_riemann.h"
 #include "fix.h"
+
+#include <string>
 
 #include <vector>
 
 namespace LAMMPS_NS {
 namespace CSPH {
   class EOS;
+  struct Gas;
 }
 
 // hub of CSPH: owns the per-particle state, integrates x, v, rho, e, calls the EOS,
@@ -57,6 +61,8 @@ class FixCSPH : public Fix {
   bool summation() const { return summation_flag; }
   const std::vector<double> &shock_s() const { return s_type; }
   const std::vector<double> &p_floor() const { return pfloor_type; }
+  const std::vector<CSPH::Gas> &gas_type() const { return gas_type_; }
+  void require_gas(const char *who) { need_gas = who; }
   void eos_local(double *rho, double *e);    // P, c of local atoms from (rho, e), checked
   void comm_state();                         // rho_eval, P, c, v_eval to ghosts
 
@@ -68,7 +74,9 @@ class FixCSPH : public Fix {
   int nmax_eval;
   double *rho_p, *e_p, **vp;
   std::vector<CSPH::EOS *> eos_type;    // per atom type
-  std::vector<double> s_type, pfloor_type, h_type;
+  std::vector<double> s_type, pfloor_type;
+  std::vector<CSPH::Gas> gas_type_;
+  std::string need_gas;
   class PairCSPH *pair;
   double dt_first;
 

@@ -42,7 +42,7 @@ using namespace LAMMPS_NS::CSPH;
 enum { COMM_RATES, COMM_RHO, COMM_GRAD };
 
 static const char *const KERNEL_NAMES[] = {"wendland/c2", "wendland/c4", "cubic"};
-static const char *const SOLVER_NAMES[] = {"acoustic", "impedance", "hllc"};
+static const char *const SOLVER_NAMES[] = {"acoustic", "impedance", "hllc", "exact"};
 static const char *const LIMITER_NAMES[] = {"none", "minmod", "vanleer"};
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
@@ -109,10 +109,11 @@ void PairCSPH::settings(int narg, char **arg)
       kernel = k;
     } else if (kw == "solver") {
       int s = -1;
-      for (int i = 0; i < 3; i++)
+      for (int i = 0; i < 4; i++)
         if (val == SOLVER_NAMES[i]) s = i;
       if (s < 0)
-        error->all(FLERR, iarg + 1, "Unknown pair csph solver {} (acoustic, impedance, hllc)", val);
+        error->all(FLERR, iarg + 1,
+                   "Unknown pair csph solver {} (acoustic, impedance, hllc, exact)", val);
       solver = s;
     } else if (kw == "order") {
       order = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -155,6 +156,7 @@ void PairCSPH::init_style()
   auto hubs = modify->get_fix_by_style("^csph$");
   if (hubs.empty()) error->all(FLERR, "Pair style csph requires fix csph");
   hub = dynamic_cast<FixCSPH *>(hubs[0]);
+  hub->require_gas(solver == EXACT ? "pair_style csph solver exact" : "");
   neighbor->add_request(this);
 }
 
@@ -193,8 +195,11 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
   (kernel == WENDLAND_C2 ? CSPH_E(R, S, WENDLAND_C2)                         \
                          : (kernel == WENDLAND_C4 ? CSPH_E(R, S, WENDLAND_C4) \
                                                   : CSPH_E(R, S, CUBIC)))
-#define CSPH_S(R) \
-  (solver == ACOUSTIC ? CSPH_K(R, ACOUSTIC) : (solver == IMPEDANCE ? CSPH_K(R, IMPEDANCE) : CSPH_K(R, HLLC)))
+#define CSPH_S(R)                                              \
+  (solver == ACOUSTIC    ? CSPH_K(R, ACOUSTIC)                 \
+       : solver == IMPEDANCE ? CSPH_K(R, IMPEDANCE)            \
+       : solver == HLLC      ? CSPH_K(R, HLLC)                 \
+                             : CSPH_K(R, EXACT))
   const int recon = (order == 1) ? FIRST : limiter;
   if (recon == FIRST) return CSPH_S(FIRST);
   if (recon == MINMOD) return CSPH_S(MINMOD);
@@ -380,6 +385,7 @@ template <int RECON, int SOLVER, int KERNEL, int ENERGY> void PairCSPH::eval()
   double *de = hub->de();
   const double *s_type = hub->shock_s().data();
   const double *pfloor = hub->p_floor().data();
+  const Gas *gas = hub->gas_type().data();
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -441,7 +447,7 @@ template <int RECON, int SOLVER, int KERNEL, int ENERGY> void PairCSPH::eval()
       }
 
       double ps, us;
-      Riemann<SOLVER>::solve(L, R, s_type[itype], s_type[jtype], ps, us);
+      Riemann<SOLVER>::solve(L, R, s_type[itype], s_type[jtype], gas[itype], gas[jtype], ps, us);
       if (ps < pf) ps = pf;
 
       const double mj = rmass ? rmass[j] : mass[jtype];
