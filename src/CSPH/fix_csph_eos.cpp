@@ -49,6 +49,7 @@ FixCSPHEOS::FixCSPHEOS(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
     if (offset < 0)
       error->all(FLERR, "Fix csph/eos: malformed entry {} in file {}: {} (word '{}')", arg[6],
                  arg[5], err.msg, err.iarg < (int) words.size() ? words[err.iarg] : "");
+    if (offset + err.iarg >= narg) error->all(FLERR, "Fix csph/eos: {}", err.msg);
     error->all(FLERR, offset + err.iarg, "Fix csph/eos: {}", err.msg);
   }
   if (nused != (int) words.size()) {
