@@ -19,7 +19,7 @@ def run_case(case: str, method="lammps-sph", resolution=100, **kw) -> Measuremen
     if case in riemann.RIEMANN:
         return riemann.run(case, method, resolution, **kw)
     import importlib
-    for name in ("noh", "sedov"):
+    for name in ("noh", "sedov", "stiff"):
         try:
             mod = importlib.import_module(f"csph_vd3.cases.{name}")
         except ImportError:

@@ -28,8 +28,8 @@ class Method:
     adaptive = False
     support = 4.0  # default kernel support radius in spacings
 
-    def preamble(self, dim):
-        return f"units lj\ndimension {dim}\natom_style {self.atom_style}\n"
+    def preamble(self, dim, units="lj"):
+        return f"units {units}\ndimension {dim}\natom_style {self.atom_style}\n"
 
     def materials(self, mats: dict) -> str:
         raise NotImplementedError
