@@ -34,11 +34,14 @@ RESOLUTIONS = {
     "noh_planar": (50, 100, 200, 400),
     "noh_cyl": (20, 30, 40, 60),
     "sedov": (20, 30, 40, 60),
+    "tin_wall": (50, 100, 200, 400),
+    "vacuum": (50, 100, 200, 400),
 }
 ERROR_KEY = {"sedov": "R"}  # the quantity on the work-precision plot (default rho)
-DEFAULT_METHODS = ["lammps-sph", "csph-o1-acoustic", "csph-o1-impedance", "csph-o1-hllc",
-                   "csph-o2-acoustic-minmod", "csph-o2-acoustic-vanleer", "csph-o2-hllc-vanleer"]
-CSPH_ONLY = {"noh_planar", "noh_cyl"}  # gamma = 5/3: LAMMPS sph/idealgas has gamma = 1.4 fixed
+DEFAULT_METHODS = ["lammps-sph", "csph-o1-acoustic", "csph-o1-hllc", "csph-o2-acoustic-minmod",
+                   "csph-o2-hllc-vanleer"]
+# Noh: gamma = 5/3 but LAMMPS sph/idealgas has gamma = 1.4 fixed; tin: no Mie-Grueneisen EOS
+CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall", "vacuum"}
 
 
 def measure(cases, methods, out, budget):

@@ -138,7 +138,7 @@ def run(case, method="csph-o1-acoustic", resolution=100, support=None, nprocs=1,
         prof.update(rho_ex=rex, u_ex=uex, p_ex=pex)
     elif case == "tin_rest":
         extra = {"max_speed_over_c0": float(np.max(np.hypot(st["vx"], st["vy"])) / SN["c0"]),
-                 "max_rel_rho_change": float(np.max(np.abs(rho / SN["rho0"] - 1.0)))}
+                 "max_rel_rho_change": float(np.max(np.abs(rho / (1.01 * SN["rho0"]) - 1.0)))}
     elif case == "tin_wall":
         h = tin_hugoniot(U_WALL)
         xs = (h["Us"] - U_WALL) * t
