@@ -1,0 +1,817 @@
+/* ----------------------------------------------------------------------
+   CSPH & VD3 -- LAMMPS plugins for Godunov SPH and Voronoi dynamic decomposition
+   Copyright (2025) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License version 2 (GPL-2.0).
+------------------------------------------------------------------------- */
+
+#include "comm_vd3.h"
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "force.h"
+#include "irregular.h"
+#include "kspace.h"
+#include "modify.h"
+#include "pair.h"
+#include "compute.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static constexpr int DELTA_PROCS = 16;
+static constexpr double SMALL = 1.0e-9;
+
+/* ---------------------------------------------------------------------- */
+
+CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
+    CommTiled(lmp, oldcomm), nmigrated(0), nlinks(0), cutlinks(-1.0), nswap_vd3(0)
+{
+  prevlayout = oldcomm->layout;
+  if (auto *old = dynamic_cast<CommVD3 *>(oldcomm)) prevlayout = old->prevlayout;
+  layout = Comm::LAYOUT_TILED;
+  nswap = 0;
+  irregular = new Irregular(lmp);
+  genfrac.assign(3 * nprocs, 0.5);
+  wgt.assign(nprocs, 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+CommVD3::~CommVD3()
+{
+  delete irregular;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CommVD3::check_styles()
+{
+  if (domain->triclinic)
+    error->all(FLERR, "The vd3 decomposition does not support triclinic boxes");
+  if (mode != Comm::SINGLE)
+    error->all(FLERR, "The vd3 decomposition requires comm_modify mode single");
+  if (bordergroup) error->all(FLERR, "The vd3 decomposition does not support comm_modify group");
+  if (force->kspace &&
+      (utils::strmatch(force->kspace_style, "^pppm") ||
+       utils::strmatch(force->kspace_style, "^msm")))
+    error->all(FLERR, "Kspace style {} needs a brick or RCB decomposition, not vd3",
+               force->kspace_style);
+  if (utils::strmatch(update->integrate_style, "^verlet/split"))
+    error->all(FLERR, "Run style {} needs comm_style brick, not vd3", update->integrate_style);
+  if (modify->get_fix_by_style("^srd").size())
+    error->all(FLERR, "Fix srd needs comm_style brick, not vd3");
+  if (modify->get_fix_by_style("^balance$").size())
+    error->all(FLERR, "Fix balance cannot be used with vd3: use fix vd3/balance");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CommVD3::init()
+{
+  check_styles();
+  CommTiled::init();
+  nswap = nswap_vd3;    // CommTiled::init() resets it to 2*dimension
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CommVD3::set_vbox()
+{
+  vbox.dimension = domain->dimension;
+  for (int k = 0; k < 3; k++) {
+    vbox.lo[k] = domain->boxlo[k];
+    vbox.hi[k] = domain->boxhi[k];
+    vbox.prd[k] = domain->prd[k];
+    vbox.periodic[k] = domain->periodicity[k];
+  }
+  if (vbox.dimension == 2) vbox.periodic[2] = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CommVD3::set_generators(const std::vector<double> &frac, const std::vector<double> &w)
+{
+  genfrac = frac;
+  wgt = w;
+  cutlinks = -1.0;    // links are stale: the next setup() rebuilds them
+}
+
+/* ----------------------------------------------------------------------
+   generators -> box coordinates, my cell, all ranks' piece boxes, my sub-box
+------------------------------------------------------------------------- */
+
+void CommVD3::rebuild()
+{
+  set_vbox();
+  gen.resize(3 * nprocs);
+  for (int i = 0; i < nprocs; i++)
+    for (int k = 0; k < 3; k++) {
+      double f = genfrac[3 * i + k];
+      if (vbox.periodic[k]) f -= std::floor(f);
+      else f = std::min(std::max(f, SMALL), 1.0 - SMALL);
+      if (k == 2 && vbox.dimension == 2) f = 0.5;
+      genfrac[3 * i + k] = f;
+      gen[3 * i + k] = vbox.lo[k] + f * vbox.prd[k];
+    }
+
+  VD3::compute_cell(vbox, nprocs, gen.data(), wgt.data(), me, mycell);
+
+  double pad = std::max(vbox.prd[0], std::max(vbox.prd[1], vbox.prd[2]));
+  std::vector<double> mine;
+  VD3::cell_pieces(vbox, mycell, pad, mine);
+
+  auto gather = [&](const std::vector<double> &local, std::vector<double> &all,
+                    std::vector<int> &start) {
+    int n = local.size();
+    std::vector<int> counts(nprocs);
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+    start.assign(nprocs, 0);
+    for (int i = 1; i < nprocs; i++) start[i] = start[i - 1] + counts[i - 1];
+    all.resize(start[nprocs - 1] + counts[nprocs - 1]);
+    MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), start.data(),
+                   MPI_DOUBLE, world);
+    return counts;
+  };
+  std::vector<int> counts = gather(mine, allpieces, piecestart);
+  npieces.resize(nprocs);
+  for (int i = 0; i < nprocs; i++) {
+    npieces[i] = counts[i] / VD3::PIECE;
+    piecestart[i] /= VD3::PIECE;
+  }
+
+  // every rank's cell planes and vertices, for the ghost zones
+  std::vector<double> packed(mycell.g, mycell.g + 3);
+  int nplane = 0;
+  for (const auto &f : mycell.faces)
+    if (f.nbr >= 0) nplane++;
+  packed.push_back(nplane);
+  packed.push_back(mycell.verts.size() / 3);
+  for (const auto &f : mycell.faces)
+    if (f.nbr >= 0) packed.insert(packed.end(), {f.n[0], f.n[1], f.n[2], f.d});
+  packed.insert(packed.end(), mycell.verts.begin(), mycell.verts.end());
+  gather(packed, allcells, cellstart);
+
+  // sub-box = bounding box of my pieces (Domain::set_local_box() reads mysplit)
+  for (int k = 0; k < 3; k++) {
+    double lo = 1.0, hi = 0.0;
+    for (int p = 0; p < npieces[me]; p++) {
+      lo = std::min(lo, (mine[VD3::PIECE * p + k] - vbox.lo[k]) / vbox.prd[k]);
+      hi = std::max(hi, (mine[VD3::PIECE * p + 3 + k] - vbox.lo[k]) / vbox.prd[k]);
+    }
+    if (npieces[me] == 0) lo = hi = genfrac[3 * me + k];
+    mysplit[k][0] = std::max(lo, 0.0);
+    mysplit[k][1] = std::min(hi, 1.0);
+  }
+  if (!domain->triclinic) domain->set_local_box();
+}
+
+/* ---------------------------------------------------------------------- */
+
+int CommVD3::owner(const double *x) const
+{
+  return VD3::nearest(vbox, nprocs, gen.data(), wgt.data(), x);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int CommVD3::coord2proc(double *x, int &igx, int &igy, int &igz)
+{
+  igx = igy = igz = 0;
+  return owner(x);
+}
+
+/* ----------------------------------------------------------------------
+   links: (rank, periodic shift) pairs whose ghost zone may hold my atoms;
+   a ghost zone = a piece box of that rank grown by the ghost cutoff
+------------------------------------------------------------------------- */
+
+void CommVD3::build_links(double cut)
+{
+  const double eps = SMALL * std::max(vbox.prd[0], std::max(vbox.prd[1], vbox.prd[2]));
+  int lim[3];
+  for (int k = 0; k < 3; k++) lim[k] = vbox.periodic[k] ? 1 : 0;
+
+  links.clear();
+  std::vector<std::vector<int>> byproc(nprocs);
+  const double *mine = allpieces.data() + VD3::PIECE * piecestart[me];
+  const double *mycellp = allcells.data() + cellstart[me];
+
+  // true if all vertices of cell a, moved by off, lie beyond one grown plane of cell b
+  auto separated = [&](const double *ca, const double *off, const double *cb) {
+    const int nva = ca[4], npa = ca[3], npb = cb[3];
+    const double *va = ca + 5 + 4 * npa, *pb = cb + 5;
+    for (int f = 0; f < npb; f++) {
+      const double *pl = pb + 4 * f;
+      bool all = nva > 0;
+      for (int v = 0; v < nva && all; v++) {
+        double s = 0.0;
+        for (int k = 0; k < 3; k++) s += pl[k] * (va[3 * v + k] + off[k] - cb[k]);
+        if (s <= pl[3] + cut + eps) all = false;
+      }
+      if (all) return true;
+    }
+    return false;
+  };
+
+  for (int b = 0; b < nprocs; b++) {
+    const double *theirs = allpieces.data() + VD3::PIECE * piecestart[b];
+    const double *bcell = allcells.data() + cellstart[b];
+    const int nplb = bcell[3];
+    for (int i = -lim[0]; i <= lim[0]; i++)
+      for (int j = -lim[1]; j <= lim[1]; j++)
+        for (int l = -lim[2]; l <= lim[2]; l++) {
+          if (b == me && i == 0 && j == 0 && l == 0) continue;
+          Link link;
+          link.proc = b;
+          link.shift[0] = i;
+          link.shift[1] = j;
+          link.shift[2] = l;
+          for (int t = 0; t < npieces[b]; t++) {
+            const double *pt = theirs + VD3::PIECE * t;
+            Zone zone;
+            for (int k = 0; k < 3; k++) {
+              zone.box[k] = pt[k] - cut - eps - link.shift[k] * vbox.prd[k];
+              zone.box[3 + k] = pt[3 + k] + cut + eps - link.shift[k] * vbox.prd[k];
+            }
+            bool touch = false;
+            for (int u = 0; u < npieces[me] && !touch; u++) {
+              const double *pu = mine + VD3::PIECE * u;
+              touch = true;
+              for (int k = 0; k < 3; k++)
+                if (pu[k] - eps > zone.box[3 + k] || pu[3 + k] + eps < zone.box[k]) touch = false;
+              if (!touch) continue;
+              // separating planes: my image (U + S) against their image T, both ways
+              double off[3], back[3];
+              for (int k = 0; k < 3; k++) {
+                off[k] = (pu[6 + k] + link.shift[k] - pt[6 + k]) * vbox.prd[k];
+                back[k] = -off[k];
+              }
+              if (separated(mycellp, off, bcell) || separated(bcell, back, mycellp)) touch = false;
+            }
+            if (!touch) continue;
+            // in my frame x: n.(x + S L - g_b - T L) <= d + cut
+            for (int f = 0; f < nplb; f++) {
+              const double *pl = bcell + 5 + 4 * f;
+              double c = pl[3] + cut + eps;
+              for (int k = 0; k < 3; k++)
+                c += pl[k] * (bcell[k] + (pt[6 + k] - link.shift[k]) * vbox.prd[k]);
+              zone.planes.insert(zone.planes.end(), {pl[0], pl[1], pl[2], c});
+            }
+            link.zones.push_back(zone);
+          }
+          if (!link.zones.empty()) {
+            byproc[b].push_back(links.size());
+            links.push_back(link);
+          }
+        }
+  }
+  nlinks = links.size();
+
+  // how many links each rank sends me. All links to other ranks go into swap 0: MPI keeps
+  // the order of messages between two ranks, so the k-th send matches the k-th posted recv.
+  // CommTiled allows one copy to self per swap, so self links k > 0 get swaps of their own.
+  std::vector<int> nsendto(nprocs), nrecvfrom(nprocs);
+  for (int b = 0; b < nprocs; b++) nsendto[b] = byproc[b].size();
+  MPI_Alltoall(nsendto.data(), 1, MPI_INT, nrecvfrom.data(), 1, MPI_INT, world);
+
+  int nother = 0, nrother = 0;
+  for (int b = 0; b < nprocs; b++)
+    if (b != me) nother += nsendto[b], nrother += nrecvfrom[b];
+  nswap_vd3 = std::max(nsendto[me], (nother || nrother) ? 1 : 0);
+
+  if (nswap_vd3 > maxswap) {
+    deallocate_swap(maxswap);
+    maxswap = nswap_vd3 + (nswap_vd3 % 2);
+    allocate_swap(maxswap);
+  }
+
+  swaplink.assign(nswap_vd3, std::vector<int>());
+  int nmaxreq = 0;
+  for (int s = 0; s < nswap_vd3; s++) {
+    std::vector<int> sp, rp;
+    if (s == 0)
+      for (int b = 0; b < nprocs; b++) {
+        if (b == me) continue;
+        for (int k = 0; k < nsendto[b]; k++) {
+          sp.push_back(b);
+          swaplink[s].push_back(byproc[b][k]);
+        }
+        for (int k = 0; k < nrecvfrom[b]; k++) rp.push_back(b);
+      }
+    const int self = nsendto[me] > s ? 1 : 0;
+    if (self) {
+      sp.push_back(me);
+      rp.push_back(me);
+      swaplink[s].push_back(byproc[me][s]);
+    }
+    const int need = std::max(sp.size(), rp.size());
+    if (need > nprocmax[s]) {
+      const int old = nprocmax[s];
+      while (nprocmax[s] < need) nprocmax[s] += DELTA_PROCS;
+      grow_swap_send(s, nprocmax[s], old);
+      grow_swap_recv(s, nprocmax[s]);
+    }
+    nmaxreq = std::max(nmaxreq, nprocmax[s]);
+
+    nsendproc[s] = sp.size();
+    nrecvproc[s] = rp.size();
+    sendself[s] = self;
+    sendother[s] = (nsendproc[s] - self) > 0 ? 1 : 0;
+    recvother[s] = (nrecvproc[s] - self) > 0 ? 1 : 0;
+    for (std::size_t m = 0; m < sp.size(); m++) {
+      sendproc[s][m] = sp[m];
+      const Link &link = links[swaplink[s][m]];
+      pbc_flag[s][m] = (link.shift[0] || link.shift[1] || link.shift[2]) ? 1 : 0;
+      for (int k = 0; k < 3; k++) pbc[s][m][k] = link.shift[k];
+      pbc[s][m][3] = pbc[s][m][4] = pbc[s][m][5] = 0;
+    }
+    for (std::size_t m = 0; m < rp.size(); m++) recvproc[s][m] = rp[m];
+  }
+
+  if (nmaxreq > maxrequest) {
+    maxrequest = nmaxreq;
+    delete[] requests;
+    requests = new MPI_Request[maxrequest];
+  }
+  nswap = nswap_vd3;
+  cutlinks = cut;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CommVD3::setup()
+{
+  check_styles();
+  dimension = domain->dimension;
+
+  double cut = get_comm_cutoff();
+  if (cut == 0.0) {
+    if (me == 0)
+      error->warning(FLERR, "Communication cutoff is 0.0. No ghost atoms will be generated.");
+    cut = SMALL * std::min(domain->prd[0], domain->prd[1]);
+  }
+  cutghost[0] = cutghost[1] = cutghost[2] = cut;
+  for (int k = 0; k < dimension; k++)
+    if (domain->periodicity[k] && cut > domain->prd[k])
+      error->all(FLERR, "Communication cutoff {} for vd3 exceeds the periodic box length {}", cut,
+                 domain->prd[k]);
+
+  rebuild();
+  build_links(cut);
+}
+
+/* ----------------------------------------------------------------------
+   exchange: every owned atom goes to the rank of its nearest generator, however far
+------------------------------------------------------------------------- */
+
+void CommVD3::exchange()
+{
+  if (map_style != Atom::MAP_NONE) atom->map_clear();
+  atom->nghost = 0;
+  atom->avec->clear_bonus();
+
+  AtomVec *avec = atom->avec;
+  double **x = atom->x;
+  int nlocal = atom->nlocal;
+
+  // atoms beyond a fixed ('f') boundary are lost, as with comm brick
+  int lostcheck = 0;
+  for (int k = 0; k < domain->dimension; k++)
+    if (!domain->periodicity[k] && (domain->boundary[k][0] == 1 || domain->boundary[k][1] == 1))
+      lostcheck = 1;
+  if (lostcheck) {
+    int i = 0;
+    while (i < nlocal) {
+      bool out = false;
+      for (int k = 0; k < domain->dimension; k++) {
+        if (domain->periodicity[k]) continue;
+        if (domain->boundary[k][0] == 1 && x[i][k] < domain->boxlo[k]) out = true;
+        if (domain->boundary[k][1] == 1 && x[i][k] >= domain->boxhi[k]) out = true;
+      }
+      if (out) {
+        avec->copy(nlocal - 1, i, 1);
+        nlocal--;
+      } else
+        i++;
+    }
+    atom->nlocal = nlocal;
+  }
+
+  procassign.resize(std::max(nlocal, 1));
+  nmigrated = 0;
+  for (int i = 0; i < nlocal; i++) {
+    procassign[i] = owner(x[i]);
+    if (procassign[i] != me) nmigrated++;
+  }
+  irregular->migrate_atoms(1, 1, procassign.data());
+
+  if (atom->firstgroupname) atom->first_reorder();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CommVD3::migrate()
+{
+  if (domain->triclinic) error->all(FLERR, "The vd3 decomposition does not support triclinic boxes");
+  domain->pbc();
+  domain->reset_box();
+  rebuild();
+  exchange();
+}
+
+/* ----------------------------------------------------------------------
+   borders: ghost atoms, sent directly by their owners
+------------------------------------------------------------------------- */
+
+void CommVD3::borders()
+{
+  AtomVec *avec = atom->avec;
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const double cut = cutghost[0];
+
+  // owned atoms whose cutoff ball leaves my cell or the box; the others are nobody's ghosts
+  boundary.clear();
+  for (int i = 0; i < nlocal; i++) {
+    if (mycell.empty) {
+      boundary.push_back(i);
+      continue;
+    }
+    double y[3] = {x[i][0] - mycell.g[0], x[i][1] - mycell.g[1], x[i][2] - mycell.g[2]};
+    VD3::minimg(vbox, y);
+    // atoms are stored wrapped into the box: a ball crossing a periodic face needs ghosts too
+    double depth = 1.0e300;
+    for (int k = 0; k < 3; k++)
+      if (vbox.periodic[k])
+        depth = std::min(depth, std::min(x[i][k] - vbox.lo[k], vbox.hi[k] - x[i][k]));
+    for (const auto &f : mycell.faces) {
+      if (f.nbr < 0) continue;
+      depth = std::min(depth, f.d - (f.n[0] * y[0] + f.n[1] * y[1] + f.n[2] * y[2]));
+    }
+    if (depth < cut) boundary.push_back(i);
+  }
+
+  smaxone = smaxall = rmaxone = rmaxall = 0;
+
+  // send lists for every swap first: all ghosts come from owned atoms
+  for (int s = 0; s < nswap; s++) {
+    int nall = 0;
+    for (int m = 0; m < nsendproc[s]; m++) {
+      const Link &link = links[swaplink[s][m]];
+      int ncount = 0;
+      for (int i : boundary) {
+        const double *xi = x[i];
+        for (const auto &zone : link.zones) {
+          const double *z = zone.box;
+          if (xi[0] < z[0] || xi[0] >= z[3] || xi[1] < z[1] || xi[1] >= z[4] || xi[2] < z[2] ||
+              xi[2] >= z[5])
+            continue;
+          bool in = true;
+          const double *pl = zone.planes.data();
+          for (std::size_t f = 0; f < zone.planes.size() / 4 && in; f++, pl += 4)
+            if (pl[0] * xi[0] + pl[1] * xi[1] + pl[2] * xi[2] > pl[3]) in = false;
+          if (in) {
+            if (ncount == maxsendlist[s][m]) grow_list(s, m, ncount);
+            sendlist[s][m][ncount++] = i;
+            break;
+          }
+        }
+      }
+      sendnum[s][m] = ncount;
+      smaxone = std::max(smaxone, ncount);
+      nall += ncount;
+    }
+    smaxall = std::max(smaxall, nall);
+  }
+
+  for (int s = 0; s < nswap; s++) {
+    const int nsend = nsendproc[s] - sendself[s];
+    const int nrecv = nrecvproc[s] - sendself[s];
+
+    if (recvother[s])
+      for (int m = 0; m < nrecv; m++)
+        MPI_Irecv(&recvnum[s][m], 1, MPI_INT, recvproc[s][m], 0, world, &requests[m]);
+    if (sendother[s])
+      for (int m = 0; m < nsend; m++)
+        MPI_Send(&sendnum[s][m], 1, MPI_INT, sendproc[s][m], 0, world);
+    if (sendself[s]) recvnum[s][nrecv] = sendnum[s][nsend];
+    if (recvother[s]) MPI_Waitall(nrecv, requests, MPI_STATUS_IGNORE);
+
+    for (int m = 0; m < nsendproc[s]; m++) {
+      size_reverse_recv[s][m] = sendnum[s][m] * size_reverse;
+      reverse_recv_offset[s][m] = m ? reverse_recv_offset[s][m - 1] + sendnum[s][m - 1] : 0;
+    }
+    int nall = 0;
+    for (int m = 0; m < nrecvproc[s]; m++) {
+      const int n = recvnum[s][m];
+      rmaxone = std::max(rmaxone, n);
+      nall += n;
+      size_forward_recv[s][m] = n * size_forward;
+      size_reverse_send[s][m] = n * size_reverse;
+      firstrecv[s][m] = m ? firstrecv[s][m - 1] + recvnum[s][m - 1] : atom->nlocal + atom->nghost;
+      forward_recv_offset[s][m] = m ? forward_recv_offset[s][m - 1] + recvnum[s][m - 1] : 0;
+    }
+    rmaxall = std::max(rmaxall, nall);
+
+    if (smaxone * size_border > maxsend) grow_send(smaxone * size_border, 0);
+    if (rmaxall * size_border > maxrecv) grow_recv(rmaxall * size_border);
+
+    if (recvother[s])
+      for (int m = 0; m < nrecv; m++)
+        MPI_Irecv(&buf_recv[size_border * forward_recv_offset[s][m]], recvnum[s][m] * size_border,
+                  MPI_DOUBLE, recvproc[s][m], 0, world, &requests[m]);
+    if (sendother[s])
+      for (int m = 0; m < nsend; m++) {
+        const int n = ghost_velocity
+            ? avec->pack_border_vel(sendnum[s][m], sendlist[s][m], buf_send, pbc_flag[s][m],
+                                    pbc[s][m])
+            : avec->pack_border(sendnum[s][m], sendlist[s][m], buf_send, pbc_flag[s][m],
+                                pbc[s][m]);
+        MPI_Send(buf_send, n, MPI_DOUBLE, sendproc[s][m], 0, world);
+      }
+    if (sendself[s]) {
+      if (ghost_velocity) {
+        avec->pack_border_vel(sendnum[s][nsend], sendlist[s][nsend], buf_send,
+                              pbc_flag[s][nsend], pbc[s][nsend]);
+        avec->unpack_border_vel(recvnum[s][nrecv], firstrecv[s][nrecv], buf_send);
+      } else {
+        avec->pack_border(sendnum[s][nsend], sendlist[s][nsend], buf_send, pbc_flag[s][nsend],
+                          pbc[s][nsend]);
+        avec->unpack_border(recvnum[s][nrecv], firstrecv[s][nrecv], buf_send);
+      }
+    }
+    if (recvother[s])
+      for (int i = 0; i < nrecv; i++) {
+        int m;
+        MPI_Waitany(nrecv, requests, &m, MPI_STATUS_IGNORE);
+        if (ghost_velocity)
+          avec->unpack_border_vel(recvnum[s][m], firstrecv[s][m],
+                                  &buf_recv[size_border * forward_recv_offset[s][m]]);
+        else
+          avec->unpack_border(recvnum[s][m], firstrecv[s][m],
+                              &buf_recv[size_border * forward_recv_offset[s][m]]);
+      }
+
+    atom->nghost += nall;
+  }
+
+  make_groups();
+
+  if ((atom->molecular != Atom::ATOMIC) && ((atom->nlocal + atom->nghost) > NEIGHMASK))
+    error->one(FLERR, "Per-processor number of atoms is too large for molecular neighbor lists");
+
+  int max = std::max(maxforward * smaxone, maxreverse * rmaxone);
+  if (max > maxsend) grow_send(max, 0);
+  max = std::max(maxforward * rmaxall, maxreverse * smaxall);
+  if (max > maxrecv) grow_recv(max);
+
+  if (map_style != Atom::MAP_NONE) atom->map_set();
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string CommVD3::cell_text() const
+{
+  std::string out = fmt::format("cell {} {:.10g} {:.10g} {:.10g} {:.10g} {} {}\n", me, mycell.g[0],
+                                mycell.g[1], mycell.g[2], wgt[me], mycell.verts.size() / 3,
+                                mycell.faces.size());
+  for (std::size_t v = 0; v < mycell.verts.size() / 3; v++)
+    out += fmt::format("{:.10g} {:.10g} {:.10g}\n", mycell.verts[3 * v], mycell.verts[3 * v + 1],
+                       mycell.verts[3 * v + 2]);
+  std::size_t pos = 0;
+  for (const auto &f : mycell.faces) {
+    const int n = mycell.facevert[pos];
+    out += fmt::format("{} {}", f.nbr, n);
+    for (int k = 1; k <= n; k++) out += fmt::format(" {}", mycell.facevert[pos + k]);
+    out += "\n";
+    pos += n + 1;
+  }
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double CommVD3::memory_usage()
+{
+  double bytes = 0.0;
+  bytes += (genfrac.size() + gen.size() + wgt.size() + allpieces.size()) * sizeof(double);
+  for (const auto &l : links)
+    for (const auto &z : l.zones) bytes += (z.planes.size() + 6) * sizeof(double);
+  bytes += (boundary.capacity() + procassign.capacity()) * sizeof(int);
+  return bytes;
+}
+
+/* ----------------------------------------------------------------------
+   swap 0 holds every link to other ranks, entries of one rank side by side
+------------------------------------------------------------------------- */
+
+void CommVD3::make_groups()
+{
+  sendgroups.clear();
+  recvgroups.clear();
+  if (nswap == 0) return;
+  const int nsend = nsendproc[0] - sendself[0];
+  const int nrecv = nrecvproc[0] - sendself[0];
+  for (int m = 0; m < nsend; m++) {
+    if (sendgroups.empty() || sendgroups.back().proc != sendproc[0][m])
+      sendgroups.push_back({sendproc[0][m], m, m, 0});
+    sendgroups.back().last = m + 1;
+    sendgroups.back().natoms += sendnum[0][m];
+  }
+  for (int m = 0; m < nrecv; m++) {
+    if (recvgroups.empty() || recvgroups.back().proc != recvproc[0][m])
+      recvgroups.push_back({recvproc[0][m], m, m, 0});
+    recvgroups.back().last = m + 1;
+    recvgroups.back().natoms += recvnum[0][m];
+  }
+  aggreq.resize(std::max(sendgroups.size(), recvgroups.size()) + 1);
+}
+
+/* ----------------------------------------------------------------------
+   forward: pack(n, list, buf, pbc_flag, pbc) -> values, unpack(n, first, buf);
+   every atom of one call carries the same number of values (true for all LAMMPS packers),
+   so the receiver splits a message by its length
+------------------------------------------------------------------------- */
+
+template <class Pack, class Unpack>
+void CommVD3::aggregate_forward(Pack pack, Unpack unpack, int nsize)
+{
+  int nrecvall = 0, nsendmax = 0;
+  for (const auto &g : recvgroups) nrecvall += g.natoms;
+  for (const auto &g : sendgroups) nsendmax = std::max(nsendmax, g.natoms);
+  if ((std::size_t) nsize * nrecvall > aggrecv.size()) aggrecv.resize(nsize * nrecvall * 1.5 + 16);
+  if ((std::size_t) nsize * nsendmax > aggsend.size()) aggsend.resize(nsize * nsendmax * 1.5 + 16);
+
+  int off = 0;
+  for (std::size_t r = 0; r < recvgroups.size(); r++) {
+    MPI_Irecv(&aggrecv[off], nsize * recvgroups[r].natoms, MPI_DOUBLE, recvgroups[r].proc, 0,
+              world, &aggreq[r]);
+    off += nsize * recvgroups[r].natoms;
+  }
+  for (const auto &g : sendgroups) {
+    int n = 0;
+    for (int m = g.first; m < g.last; m++)
+      n += pack(sendnum[0][m], sendlist[0][m], &aggsend[n], pbc_flag[0][m], pbc[0][m]);
+    MPI_Send(aggsend.data(), n, MPI_DOUBLE, g.proc, 0, world);
+  }
+
+  // copies to myself, one per swap
+  for (int s = 0; s < nswap; s++) {
+    if (!sendself[s]) continue;
+    const int ms = nsendproc[s] - 1, mr = nrecvproc[s] - 1;
+    if ((std::size_t) nsize * sendnum[s][ms] > aggsend.size())
+      aggsend.resize(nsize * sendnum[s][ms] * 1.5 + 16);
+    pack(sendnum[s][ms], sendlist[s][ms], aggsend.data(), pbc_flag[s][ms], pbc[s][ms]);
+    unpack(recvnum[s][mr], firstrecv[s][mr], aggsend.data());
+  }
+
+  for (std::size_t i = 0; i < recvgroups.size(); i++) {
+    int r, count;
+    MPI_Status status;
+    MPI_Waitany(recvgroups.size(), aggreq.data(), &r, &status);
+    MPI_Get_count(&status, MPI_DOUBLE, &count);
+    const Group &g = recvgroups[r];
+    if (g.natoms == 0) continue;
+    const int per = count / g.natoms;
+    int start = 0;
+    for (int q = 0; q < r; q++) start += nsize * recvgroups[q].natoms;
+    for (int m = g.first; m < g.last; m++) {
+      unpack(recvnum[0][m], firstrecv[0][m], &aggrecv[start]);
+      start += per * recvnum[0][m];
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   reverse: pack(n, first, buf) from ghosts -> values, unpack(n, list, buf) into owners
+------------------------------------------------------------------------- */
+
+template <class Pack, class Unpack>
+void CommVD3::aggregate_reverse(Pack pack, Unpack unpack, int nsize)
+{
+  int nrecvall = 0, nsendmax = 0;
+  for (const auto &g : sendgroups) nrecvall += g.natoms;
+  for (const auto &g : recvgroups) nsendmax = std::max(nsendmax, g.natoms);
+  if ((std::size_t) nsize * nrecvall > aggrecv.size()) aggrecv.resize(nsize * nrecvall * 1.5 + 16);
+  if ((std::size_t) nsize * nsendmax > aggsend.size()) aggsend.resize(nsize * nsendmax * 1.5 + 16);
+
+  int off = 0;
+  for (std::size_t r = 0; r < sendgroups.size(); r++) {
+    MPI_Irecv(&aggrecv[off], nsize * sendgroups[r].natoms, MPI_DOUBLE, sendgroups[r].proc, 0,
+              world, &aggreq[r]);
+    off += nsize * sendgroups[r].natoms;
+  }
+  for (const auto &g : recvgroups) {
+    int n = 0;
+    for (int m = g.first; m < g.last; m++) n += pack(recvnum[0][m], firstrecv[0][m], &aggsend[n]);
+    MPI_Send(aggsend.data(), n, MPI_DOUBLE, g.proc, 0, world);
+  }
+
+  for (int s = 0; s < nswap; s++) {
+    if (!sendself[s]) continue;
+    const int ms = nsendproc[s] - 1, mr = nrecvproc[s] - 1;
+    if ((std::size_t) nsize * recvnum[s][mr] > aggsend.size())
+      aggsend.resize(nsize * recvnum[s][mr] * 1.5 + 16);
+    pack(recvnum[s][mr], firstrecv[s][mr], aggsend.data());
+    unpack(sendnum[s][ms], sendlist[s][ms], aggsend.data());
+  }
+
+  for (std::size_t i = 0; i < sendgroups.size(); i++) {
+    int r, count;
+    MPI_Status status;
+    MPI_Waitany(sendgroups.size(), aggreq.data(), &r, &status);
+    MPI_Get_count(&status, MPI_DOUBLE, &count);
+    const Group &g = sendgroups[r];
+    if (g.natoms == 0) continue;
+    const int per = count / g.natoms;
+    int start = 0;
+    for (int q = 0; q < r; q++) start += nsize * sendgroups[q].natoms;
+    for (int m = g.first; m < g.last; m++) {
+      unpack(sendnum[0][m], sendlist[0][m], &aggrecv[start]);
+      start += per * sendnum[0][m];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CommVD3::forward_comm(int /*dummy*/)
+{
+  AtomVec *avec = atom->avec;
+  if (ghost_velocity)
+    aggregate_forward(
+        [avec](int n, int *list, double *buf, int pf, int *pb) {
+          return avec->pack_comm_vel(n, list, buf, pf, pb);
+        },
+        [avec](int n, int first, double *buf) { avec->unpack_comm_vel(n, first, buf); },
+        size_forward);
+  else
+    aggregate_forward(
+        [avec](int n, int *list, double *buf, int pf, int *pb) {
+          return avec->pack_comm(n, list, buf, pf, pb);
+        },
+        [avec](int n, int first, double *buf) { avec->unpack_comm(n, first, buf); },
+        size_forward);
+}
+
+void CommVD3::reverse_comm()
+{
+  AtomVec *avec = atom->avec;
+  aggregate_reverse(
+      [avec](int n, int first, double *buf) { return avec->pack_reverse(n, first, buf); },
+      [avec](int n, int *list, double *buf) { avec->unpack_reverse(n, list, buf); },
+      size_reverse);
+}
+
+template <class T> static auto fwd_pack(T *obj)
+{
+  return [obj](int n, int *list, double *buf, int pf, int *pb) {
+    return obj->pack_forward_comm(n, list, buf, pf, pb);
+  };
+}
+template <class T> static auto fwd_unpack(T *obj)
+{
+  return [obj](int n, int first, double *buf) { obj->unpack_forward_comm(n, first, buf); };
+}
+template <class T> static auto rev_pack(T *obj)
+{
+  return [obj](int n, int first, double *buf) { return obj->pack_reverse_comm(n, first, buf); };
+}
+template <class T> static auto rev_unpack(T *obj)
+{
+  return [obj](int n, int *list, double *buf) { obj->unpack_reverse_comm(n, list, buf); };
+}
+
+void CommVD3::forward_comm(Pair *pair, int size)
+{
+  aggregate_forward(fwd_pack(pair), fwd_unpack(pair), size ? size : pair->comm_forward);
+}
+void CommVD3::reverse_comm(Pair *pair, int size)
+{
+  aggregate_reverse(rev_pack(pair), rev_unpack(pair), size ? size : pair->comm_reverse);
+}
+void CommVD3::forward_comm(Fix *fix, int size)
+{
+  aggregate_forward(fwd_pack(fix), fwd_unpack(fix), size ? size : fix->comm_forward);
+}
+void CommVD3::reverse_comm(Fix *fix, int size)
+{
+  aggregate_reverse(rev_pack(fix), rev_unpack(fix), size ? size : fix->comm_reverse);
+}
+void CommVD3::forward_comm(Compute *compute, int size)
+{
+  aggregate_forward(fwd_pack(compute), fwd_unpack(compute), size ? size : compute->comm_forward);
+}
+void CommVD3::reverse_comm(Compute *compute, int size)
+{
+  aggregate_reverse(rev_pack(compute), rev_unpack(compute),
+                    size ? size : compute->comm_reverse);
+}

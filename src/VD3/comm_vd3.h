@@ -1,0 +1,112 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CSPH & VD3 -- LAMMPS plugins for Godunov SPH and Voronoi dynamic decomposition
+   Copyright (2025) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License version 2 (GPL-2.0).
+------------------------------------------------------------------------- */
+
+// Voronoi domain decomposition: rank k owns the atoms nearest (power distance, periodic
+// images) to generator k. Installed by the vd3 command; moved by fix vd3/balance.
+// Reuses CommTiled's forward/reverse comm, which only walk the swap lists built here:
+// every ghost is sent directly by its owner, so each (destination, periodic shift) link is
+// one message; all messages to other ranks travel in swap 0.
+
+#ifndef LMP_COMM_VD3_H
+#define LMP_COMM_VD3_H
+
+#include "comm_tiled.h"
+#include "vd3_cells.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class CommVD3 : public CommTiled {
+ public:
+  CommVD3(class LAMMPS *, class Comm *);
+  ~CommVD3() override;
+
+  void init() override;
+  void setup() override;
+  void exchange() override;
+  void borders() override;
+  // the per-step comms: one message per neighbour rank, links packed back to back
+  void forward_comm(int dummy = 0) override;
+  void reverse_comm() override;
+  void forward_comm(class Pair *, int size = 0) override;
+  void reverse_comm(class Pair *, int size = 0) override;
+  void forward_comm(class Fix *, int size = 0) override;
+  void reverse_comm(class Fix *, int size = 0) override;
+  void forward_comm(class Compute *, int size = 0) override;
+  void reverse_comm(class Compute *, int size = 0) override;
+  using CommTiled::forward_comm;
+  using CommTiled::reverse_comm;
+
+  void coord2proc_setup() override {}
+  int coord2proc(double *, int &, int &, int &) override;
+  double memory_usage() override;
+
+  // generators in box fractions (3 per rank) and power weights (length^2 per rank)
+  void set_generators(const std::vector<double> &frac, const std::vector<double> &weights);
+  const std::vector<double> &generators_frac() const { return genfrac; }
+  const std::vector<double> &generators() const { return gen; }
+  const std::vector<double> &weights() const { return wgt; }
+  const VD3::Cell &cell() { return mycell; }
+  const VD3::Box &box() const { return vbox; }
+
+  void rebuild();               // cells, sub-box, from the current generators and box
+  void migrate();               // send every owned atom to its owner now (any distance)
+  int owner(const double *x) const;
+
+  std::string cell_text() const;    // this rank's cell geometry, one block of text
+
+  int prevlayout;     // layout of the comm vd3 replaced (to go back to it)
+  bigint nmigrated;    // atoms this rank sent away in the last exchange
+  int nlinks;          // ghost messages this rank sends per forward comm
+
+ private:
+  std::vector<double> genfrac, gen, wgt;
+  VD3::Box vbox;
+  VD3::Cell mycell;
+  std::vector<double> allpieces;    // pieces of all ranks (VD3::PIECE doubles each)
+  std::vector<int> npieces, piecestart;
+  std::vector<double> allcells;     // all ranks' cells: g, nplanes, nverts, planes, verts
+  std::vector<int> cellstart;
+  double cutlinks;                  // ghost cutoff the links were built for
+
+  // ghost zone of one piece of another rank, in my frame: a box and half-spaces n.x <= c
+  struct Zone {
+    double box[6];
+    std::vector<double> planes;
+  };
+  struct Link {
+    int proc, shift[3];
+    std::vector<Zone> zones;
+  };
+  std::vector<Link> links;
+  std::vector<std::vector<int>> swaplink;    // swap -> send slot -> link index
+  int nswap_vd3;
+
+  // swap-0 entries grouped by rank: {rank, first entry, end entry, atoms}
+  struct Group {
+    int proc, first, last, natoms;
+  };
+  std::vector<Group> sendgroups, recvgroups;
+  std::vector<double> aggsend, aggrecv;
+  std::vector<MPI_Request> aggreq;
+  template <class Pack, class Unpack> void aggregate_forward(Pack, Unpack, int);
+  template <class Pack, class Unpack> void aggregate_reverse(Pack, Unpack, int);
+  void make_groups();
+
+  std::vector<int> boundary;    // owned atoms within the ghost cutoff of my cell's faces
+  std::vector<int> procassign;
+  class Irregular *irregular;
+
+  void set_vbox();
+  void build_links(double);
+  void check_styles();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,29 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CSPH & VD3 -- LAMMPS plugins for Godunov SPH and Voronoi dynamic decomposition
+   Copyright (2025) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License version 2 (GPL-2.0).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_VD3_COMMAND_H
+#define LMP_VD3_COMMAND_H
+
+#include "command.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// the vd3 command: install the Voronoi decomposition (or leave it with "vd3 off")
+class VD3Command : public Command {
+ public:
+  VD3Command(class LAMMPS *lmp) : Command(lmp) {}
+  void command(int, char **) override;
+
+ private:
+  void uninstall(int, char **);
+  std::vector<double> read_file(const char *);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,168 @@
+/* ----------------------------------------------------------------------
+   CSPH & VD3 -- LAMMPS plugins for Godunov SPH and Voronoi dynamic decomposition
+   Copyright (2025) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License version 2 (GPL-2.0).
+------------------------------------------------------------------------- */
+
+#include "vd3_cells.h"
+
+#include "voro++.hh"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+int VD3::nearest(const Box &b, int ngen, const double *gen, const double *w, const double *x)
+{
+  int best = 0;
+  double dbest = powdist(b, x, gen, w ? w[0] : 0.0);
+  for (int k = 1; k < ngen; k++) {
+    const double dk = powdist(b, x, gen + 3 * k, w ? w[k] : 0.0);
+    if (dk < dbest) {
+      dbest = dk;
+      best = k;
+    }
+  }
+  return best;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void VD3::compute_cell(const Box &b, int ngen, const double *gen, const double *w, int which,
+                       Cell &cell)
+{
+  cell = Cell();
+  for (int k = 0; k < 3; k++) cell.g[k] = gen[3 * which + k];
+
+  // block grid of about 4 generators per block (voro++ only searches nearby blocks)
+  double vol = 1.0;
+  int nd = 0;
+  for (int k = 0; k < b.dimension; k++) vol *= b.prd[k], nd++;
+  const double h = std::pow(4.0 * vol / ngen, 1.0 / nd);
+  int nb[3] = {1, 1, 1};
+  for (int k = 0; k < b.dimension; k++)
+    nb[k] = std::max(1, std::min(64, static_cast<int>(std::lround(b.prd[k] / h))));
+
+  // power weights -> voro++ radii, shifted so the smallest radius is 0 (same diagram)
+  double wmin = 0.0;
+  if (w) wmin = *std::min_element(w, w + ngen);
+
+  voro::container_poly con(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2], nb[0], nb[1],
+                           nb[2], b.periodic[0], b.periodic[1], b.periodic[2], 8);
+  for (int k = 0; k < ngen; k++)
+    con.put(k, gen[3 * k], gen[3 * k + 1], gen[3 * k + 2], w ? std::sqrt(w[k] - wmin) : 0.0);
+
+  voro::voronoicell_neighbor c;
+  voro::c_loop_all cl(con);
+  bool found = false;
+  if (cl.start()) do {
+      if (cl.pid() == which) {
+        found = con.compute_cell(c, cl);
+        break;
+      }
+    } while (cl.inc());
+  if (!found) return;    // a power cell can vanish: this rank then owns nothing
+
+  cell.empty = false;
+  cell.volume = c.volume();
+  c.vertices(cell.g[0], cell.g[1], cell.g[2], cell.verts);
+  c.face_vertices(cell.facevert);
+  std::vector<int> nbr;
+  std::vector<double> nrm, area;
+  c.neighbors(nbr);
+  c.normals(nrm);
+  c.face_areas(area);
+
+  const int nv = cell.verts.size() / 3;
+  for (int k = 0; k < 3; k++) {
+    cell.bbox[k] = cell.bbox[3 + k] = cell.g[k];
+    for (int v = 0; v < nv; v++) {
+      cell.bbox[k] = std::min(cell.bbox[k], cell.verts[3 * v + k]);
+      cell.bbox[3 + k] = std::max(cell.bbox[3 + k], cell.verts[3 * v + k]);
+    }
+  }
+
+  int pos = 0;
+  for (std::size_t f = 0; f < nbr.size(); f++) {
+    Face face;
+    double len = 0.0;
+    for (int k = 0; k < 3; k++) len += nrm[3 * f + k] * nrm[3 * f + k];
+    len = std::sqrt(len);
+    for (int k = 0; k < 3; k++) face.n[k] = len > 0.0 ? nrm[3 * f + k] / len : 0.0;
+    const int v0 = cell.facevert[pos + 1];
+    face.d = 0.0;
+    for (int k = 0; k < 3; k++) face.d += face.n[k] * (cell.verts[3 * v0 + k] - cell.g[k]);
+    pos += cell.facevert[pos] + 1;
+    face.nbr = nbr[f];
+    face.area = area[f];
+    for (int k = 0; k < 3; k++) face.img[k] = cell.g[k] + 2.0 * face.d * face.n[k];
+
+    // image of the neighbour generator across this face: the periodic image whose direction
+    // matches the face normal best (the reflection above is exact only for plain cells)
+    if (face.nbr >= 0) {
+      double best = -2.0;
+      int lim[3];
+      for (int k = 0; k < 3; k++) lim[k] = b.periodic[k] ? 1 : 0;
+      for (int i = -lim[0]; i <= lim[0]; i++)
+        for (int j = -lim[1]; j <= lim[1]; j++)
+          for (int l = -lim[2]; l <= lim[2]; l++) {
+            const int t[3] = {i, j, l};
+            double c3[3], r = 0.0, dot = 0.0;
+            for (int k = 0; k < 3; k++) {
+              c3[k] = gen[3 * face.nbr + k] + t[k] * b.prd[k] - cell.g[k];
+              r += c3[k] * c3[k];
+            }
+            if (r <= 0.0) continue;
+            r = std::sqrt(r);
+            for (int k = 0; k < 3; k++) dot += c3[k] / r * face.n[k];
+            if (dot > best) {
+              best = dot;
+              for (int k = 0; k < 3; k++) face.img[k] = cell.g[k] + c3[k];
+            }
+          }
+    }
+    cell.faces.push_back(face);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void VD3::cell_pieces(const Box &b, const Cell &cell, double pad, std::vector<double> &boxes)
+{
+  boxes.clear();
+  if (cell.empty) return;
+  int lim[3];
+  for (int k = 0; k < 3; k++) lim[k] = b.periodic[k] ? 1 : 0;
+  for (int i = -lim[0]; i <= lim[0]; i++)
+    for (int j = -lim[1]; j <= lim[1]; j++)
+      for (int l = -lim[2]; l <= lim[2]; l++) {
+        const int t[3] = {i, j, l};
+        double p[6];
+        bool ok = true;
+        for (int k = 0; k < 3 && ok; k++) {
+          // grown by a round-off margin: an atom on a cell face that is also a periodic box
+          // face may be stored on either side of the box, so its owner keeps a sliver there
+          const double tol = 1.0e-10 * b.prd[k];
+          double lo = cell.bbox[k] + t[k] * b.prd[k] - tol;
+          double hi = cell.bbox[3 + k] + t[k] * b.prd[k] + tol;
+          if (b.periodic[k]) {
+            lo = std::max(lo, b.lo[k]);
+            hi = std::min(hi, b.hi[k]);
+            if (hi <= lo) ok = false;
+          } else {
+            // a wall side of the cell: atoms may sit on or slightly beyond it
+            if (lo <= b.lo[k] + 2.0 * tol) lo -= pad;
+            if (hi >= b.hi[k] - 2.0 * tol) hi += pad;
+          }
+          p[k] = lo;
+          p[3 + k] = hi;
+        }
+        if (ok) {
+          boxes.insert(boxes.end(), p, p + 6);
+          for (int k = 0; k < 3; k++) boxes.push_back(t[k]);
+        }
+      }
+}

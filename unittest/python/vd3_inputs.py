@@ -1,0 +1,93 @@
+"""Input decks and checks shared by the VD3 tests (test_vd3_*.py)."""
+from pathlib import Path
+
+from csph_vd3.paths import REPO
+
+THERMO = """thermo_style custom step temp epair etotal press atoms
+thermo_modify format float %20.15g
+"""
+
+LJ_MELT = """units lj
+atom_style atomic
+lattice fcc 0.8442
+region box block 0 6 0 6 0 6
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+velocity all create 1.0 87287 loop geom
+pair_style lj/cut 2.5
+pair_coeff 1 1 1.0 1.0 2.5
+neighbor 0.3 bin
+neigh_modify every 10 delay 0 check no
+fix 1 all nve
+"""
+
+EAM_CU = f"""units metal
+atom_style atomic
+lattice fcc 3.615
+region box block 0 5 0 5 0 5
+create_box 1 box
+create_atoms 1 box
+pair_style eam
+pair_coeff 1 1 {REPO}/../../root/.cache/csph-vd3/lammps-20250204+dfsg.1-2/lammps-4Feb2025/potentials/Cu_u3.eam
+velocity all create 1600.0 376847 loop geom
+neighbor 1.0 bin
+neigh_modify every 5 delay 0 check no
+timestep 0.002
+fix 1 all nve
+"""
+
+LJ_2D = """units lj
+atom_style atomic
+dimension 2
+lattice sq2 0.8442
+region box block 0 20 0 20 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+velocity all create 1.0 87287 loop geom
+pair_style lj/cut 2.5
+pair_coeff 1 1 1.0 1.0 2.5
+neighbor 0.3 bin
+neigh_modify every 10 delay 0 check no
+fix 1 all nve
+fix 2 all enforce2d
+"""
+
+LAMMPS_POTENTIALS = Path("/root/.cache/csph-vd3/lammps-20250204+dfsg.1-2/lammps-4Feb2025/potentials")
+
+
+def eam_input():
+    return EAM_CU.replace(
+        f"{REPO}/../../root/.cache/csph-vd3/lammps-20250204+dfsg.1-2/lammps-4Feb2025/potentials",
+        str(LAMMPS_POTENTIALS))
+
+
+def tag_dump(nsteps_every):
+    return f"dump tags all custom {nsteps_every} tags.dump id\ndump_modify tags sort id\n"
+
+
+def read_tags(path):
+    """Atom ids of every snapshot in a 'custom id' dump: list of lists."""
+    snaps, lines = [], Path(path).read_text().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: NUMBER OF ATOMS"):
+            n = int(lines[i + 1])
+            i += 2
+            while not lines[i].startswith("ITEM: ATOMS"):
+                i += 1
+            snaps.append([int(v) for v in lines[i + 1:i + 1 + n]])
+            i += 1 + n
+        else:
+            i += 1
+    return snaps
+
+
+def assert_same_thermo(a, b, rtol, columns=("Temp", "E_pair", "TotEng", "Press")):
+    """Same steps, every column equal to rtol (relative to the column's scale)."""
+    assert [r["Step"] for r in a] == [r["Step"] for r in b]
+    for col in columns:
+        scale = max(1.0, max(abs(r[col]) for r in b))
+        worst = max(abs(x[col] - y[col]) for x, y in zip(a, b)) / scale
+        assert worst <= rtol, f"{col}: relative difference {worst:.3g} > {rtol}"
