@@ -101,7 +101,8 @@ class MieGruneisen : public EOS {
     c = std::sqrt(c2 > 0.0 ? c2 : 0.0);
     if (p < pmin) p = pmin;
     const bool hugoniot_ok = (s2 != 0.0) || (s1 * eta < 1.0);
-    return (rho > 0.0) && (e >= 0.0) && hugoniot_ok && std::isfinite(p) && (c > 0.0);
+    // e is measured from the cold reference: small negative values (cold metal) are valid
+    return (rho > 0.0) && hugoniot_ok && std::isfinite(p) && (c > 0.0);
   }
   double energy(double rho, double p) const override
   {

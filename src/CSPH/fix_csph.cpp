@@ -226,11 +226,11 @@ void FixCSPH::eos_local(double *rho, double *e)
     if (!(mask[i] & groupbit)) continue;
     if (eos_type[type[i]]->compute(rho[i], e[i], p[i], c[i])) continue;
     std::string what;
-    double val;
+    double val, dummy;
     if (!(rho[i] > 0.0)) {
       what = "density";
       val = rho[i];
-    } else if (energy_flag && !(e[i] >= 0.0)) {
+    } else if (energy_flag && !(e[i] >= 0.0) && eos_type[type[i]]->gas(dummy, dummy)) {
       what = "specific internal energy";
       val = e[i];
     } else if (!std::isfinite(p[i])) {

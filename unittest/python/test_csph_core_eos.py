@@ -1,0 +1,157 @@
+"""CSPH equations of state through the plugin: values against closed forms (Hugoniot points,
+ideal and stiffened gas, Tait), sound speed against a finite difference along an isentrope,
+and the stiff case: Mie-Grueneisen tin at rest stays at rest."""
+import math
+
+import numpy as np
+import pytest
+
+SN = dict(rho0=7290.0, c0=2610.0, s=1.49, g0=2.3)   # potentials/csph.eos entry Sn
+
+
+def eos_probe(run, eos, states, units="si", cwd=None):
+    """P and c computed by fix csph for atoms with the given (rho, e): one atom per state."""
+    n = len(states)
+    text = f"""
+units {units}
+dimension 3
+atom_style atomic
+boundary f f f
+region box block 0 {n + 1} 0 1 0 1 units box
+create_box 1 box
+mass 1 1.0
+fix hub all csph adaptive no
+fix eos all csph/eos 1 {eos}
+pair_style csph
+pair_coeff * * 0.01
+"""
+    for k, (rho, e) in enumerate(states):
+        text += f"create_atoms 1 single {k + 0.5} 0.5 0.5 units box\n"
+        text += f"set atom {k + 1} d_csph_rho {rho!r}\nset atom {k + 1} d_csph_e {e!r}\n"
+    text += "run 0\nwrite_dump all custom probe.txt id d_csph_rho d_csph_e d_csph_p d_csph_c modify sort id format line \"%d %.17g %.17g %.17g %.17g\"\n"
+    res = run(text, cwd=cwd) if cwd else run(text)
+    assert res.ok, res.stdout[-2000:]
+    return res
+
+
+def read_probe(path):
+    d = np.atleast_2d(np.loadtxt(path, skiprows=9))
+    return d[:, 3], d[:, 4]
+
+
+def test_mie_gruneisen_hugoniot_points(run, tmp_path):
+    """On the Hugoniot (rho = rho0 Us/(Us-up), e = up^2/2) P = rho0 Us up: Sn at up = 500 m/s is
+    12.23 GPa (materials.md flyer-plate table)."""
+    ups = [100.0, 500.0, 1000.0]
+    states = []
+    for up in ups:
+        us = SN["c0"] + SN["s"] * up
+        states.append((SN["rho0"] * us / (us - up), 0.5 * up * up))
+    eos_probe(run, "file csph.eos Sn", states, cwd=tmp_path)
+    p, c = read_probe(tmp_path / "probe.txt")
+    for up, pk in zip(ups, p):
+        us = SN["c0"] + SN["s"] * up
+        assert pk == pytest.approx(SN["rho0"] * us * up, rel=1e-12)
+    assert p[1] == pytest.approx(12.23e9, rel=1e-3)
+
+
+def test_mie_gruneisen_quadratic_hugoniot(run, tmp_path):
+    s2 = 0.3
+    up = 800.0
+    us = SN["c0"] + SN["s"] * up + s2 * up * up / SN["c0"]
+    st = [(SN["rho0"] * us / (us - up), 0.5 * up * up)]
+    eos_probe(run, f"mie/gruneisen 7290 2610 1.49 2.3 s2 {s2}", st, cwd=tmp_path)
+    p, _ = read_probe(tmp_path / "probe.txt")
+    assert p[0] == pytest.approx(SN["rho0"] * us * up, rel=1e-10)
+
+
+def mg_pressure(rho, e, rho0, c0, s, g0):
+    eta = 1.0 - rho0 / rho
+    ph = rho0 * c0 * c0 * eta / (1.0 - s * eta) ** 2 if eta > 0 else rho0 * c0 * c0 * eta
+    return ph + g0 * rho0 * (e - 0.5 * ph * eta / rho0)
+
+
+@pytest.mark.parametrize("rho_ratio", [0.95, 1.0, 1.2])
+def test_mie_gruneisen_sound_speed(run, tmp_path, rho_ratio):
+    """c^2 = dP/drho along an isentrope (de = P/rho^2 drho), by a central difference of the
+    closed form, in expansion, at the reference point and in compression."""
+    rho, e = SN["rho0"] * rho_ratio, 2.0e4
+    eos_probe(run, "file csph.eos Sn", [(rho, e)], cwd=tmp_path)
+    p, c = read_probe(tmp_path / "probe.txt")
+    args = (SN["rho0"], SN["c0"], SN["s"], SN["g0"])
+    p0 = mg_pressure(rho, e, *args)
+    assert p[0] == pytest.approx(p0, rel=1e-12, abs=1e-3)
+    d = rho * 1e-6
+    pp = mg_pressure(rho + d, e + p0 / rho**2 * d, *args)
+    pm = mg_pressure(rho - d, e - p0 / rho**2 * d, *args)
+    assert c[0] ** 2 == pytest.approx((pp - pm) / (2 * d), rel=1e-5)
+
+
+def test_mie_gruneisen_tension_cutoff(run, tmp_path):
+    eos_probe(run, "mie/gruneisen 7290 2610 1.49 2.3 pmin -1.0e9", [(0.8 * 7290, 0.0)], cwd=tmp_path)
+    p, c = read_probe(tmp_path / "probe.txt")
+    assert p[0] == -1.0e9
+    assert c[0] > 0
+
+
+def test_gases_and_tait(run, tmp_path):
+    eos_probe(run, "ideal/gas 1.4", [(1.2, 2.5e5)], cwd=tmp_path)
+    p, c = read_probe(tmp_path / "probe.txt")
+    assert p[0] == pytest.approx(0.4 * 1.2 * 2.5e5, rel=1e-14)
+    assert c[0] == pytest.approx(math.sqrt(1.4 * p[0] / 1.2), rel=1e-14)
+    eos_probe(run, "stiffened/gas 4.4 6.0e8", [(1000.0, 1.0e6)], cwd=tmp_path)
+    p, c = read_probe(tmp_path / "probe.txt")
+    ps = 3.4 * 1000.0 * 1.0e6 - 4.4 * 6.0e8
+    assert p[0] == pytest.approx(ps, rel=1e-14)
+    assert c[0] == pytest.approx(math.sqrt(4.4 * (ps + 6.0e8) / 1000.0), rel=1e-14)
+    eos_probe(run, "file csph.eos water_tait", [(1010.0, 0.0)], cwd=tmp_path)
+    p, c = read_probe(tmp_path / "probe.txt")
+    assert p[0] == pytest.approx(1000 * 1480**2 / 7.15 * ((1.01) ** 7.15 - 1), rel=1e-12)
+    assert c[0] == pytest.approx(1480 * 1.01 ** 3.075, rel=1e-12)
+
+
+def tin_block(pair, steps, compress=1.05):
+    """Periodic 2-D block of Sn (SI), compressed and cold, on a square lattice."""
+    return f"""
+units si
+dimension 2
+atom_style atomic
+boundary p p p
+variable dx equal 1.0e-4
+lattice sq ${{dx}} origin 0.5 0.5 0.0
+region box block 0 $(8*v_dx) 0 $(8*v_dx) -5e-5 5e-5 units box
+create_box 1 box
+create_atoms 1 box
+mass 1 $(7290*{compress}*v_dx^2)
+fix hub all csph cfl 0.3
+set type 1 d_csph_rho $(7290*{compress})
+set type 1 d_csph_e 0.0
+fix eos all csph/eos 1 file csph.eos Sn
+pair_style csph {pair}
+pair_coeff * * $(1.6*v_dx)
+neighbor $(0.3*v_dx) bin
+compute tot all csph/totals
+compute v all property/atom vx vy
+compute vmax all reduce max c_v[1] c_v[2]
+compute vmin all reduce min c_v[1] c_v[2]
+compute pa all property/atom d_csph_p
+compute pmax all reduce max c_pa
+thermo 1000
+thermo_style custom step time dt c_vmax[1] c_vmax[2] c_vmin[1] c_vmin[2] c_pmax c_tot[7]
+thermo_modify format float %.10g
+run {steps}
+"""
+
+
+@pytest.mark.parametrize("pair", ["solver acoustic order 1", "solver impedance order 2 limiter vanleer"])
+def test_tin_at_rest_stays_at_rest(run, tmp_path, pair):
+    """Compressed (P = 2.6 GPa) Mie-Grueneisen tin on a periodic lattice, 10^4 adaptive steps:
+    spurious speed <= 1e-6 c0."""
+    res = run(tin_block(pair, 10000), cwd=tmp_path)
+    assert res.ok, res.stdout[-2000:]
+    rows = res.thermo[-1]
+    assert rows[-1]["Step"] == 10000
+    assert rows[-1]["c_pmax"] > 2.0e9     # really under pressure (2.6 GPa)
+    vmax = max(max(abs(r[k]) for k in ("c_vmax[1]", "c_vmax[2]", "c_vmin[1]", "c_vmin[2]")) for r in rows)
+    print("max spurious speed", vmax, "m/s")
+    assert vmax <= 1e-6 * SN["c0"], vmax
