@@ -66,7 +66,8 @@ def run_one(folder: Path, name: str, nprocs: int):
 
 def run_all(folders=None, gen_ref=False):
     """Run every example that has a reference log; returns (passed, failed)."""
-    folders = folders or sorted(p for p in EXAMPLES.iterdir() if p.is_dir())
+    if not folders:
+        folders = sorted(p for p in EXAMPLES.iterdir() if p.is_dir()) if EXAMPLES.is_dir() else []
     passed = failed = 0
     for folder, name, nprocs, ref in references(folders):
         res, log = run_one(folder, name, nprocs)
