@@ -78,7 +78,9 @@ def table(rows, case):
     rs = [r for r in rows if r["case"] == case]
     if not rs:
         return ""
-    keys = sorted({k for r in rs for k in r if k.startswith("L1_")})
+    found = {k for r in rs for k in r if k.startswith("L1_")}
+    first = [k for k in ("L1_R", "L1_rho", "L1_u", "L1_p") if k in found]
+    keys = first + sorted(found - set(first))
     head = "| method | resolution | particles | steps | wall (s) | " + " | ".join(keys) + " |"
     lines = [f"### {case}", "", head, "|" + "---|" * (5 + len(keys))]
     for r in rs:
@@ -145,6 +147,20 @@ def plot(rows, case, out, profiles=None):
             plt.close(fig)
 
 
+def provenance():
+    """Which plugin was measured: path, modification time, last commit touching src/CSPH."""
+    import datetime
+    import os
+    import subprocess
+    from csph_vd3.paths import REPO, plugin_dir
+    so = plugin_dir() / "csphplugin.so"
+    when = datetime.datetime.utcfromtimestamp(os.path.getmtime(so)).strftime("%Y-%m-%d %H:%M UTC") \
+        if so.exists() else "missing"
+    commit = subprocess.run(["git", "-C", str(REPO), "log", "-1", "--format=%h %s", "--", "src/CSPH"],
+                            capture_output=True, text=True).stdout.strip()
+    return f"CSPH plugin measured: {so} (built {when}); src/CSPH last commit: {commit or '?'}"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cases", nargs="*", default=list(RESOLUTIONS))
@@ -168,7 +184,12 @@ def main():
         (out / "all.json").write_text(json.dumps(rows, indent=1))
     md = ["# CSPH verification: L1 error against run time", "",
           "Regenerate: `build/venv/bin/python bench/csph_verification/run.py` "
-          "(serial runs, wall = LAMMPS loop time).", ""]
+          "(serial runs, wall = LAMMPS loop time; 2 shared cores, times carry 10-50 % noise).",
+          "", provenance(), "",
+          "Cases and measures: python/csph_vd3/cases/ (riemann.py, noh.py, sedov.py, stiff.py). "
+          "L1 = volume-weighted mean |f - f_exact| over the case's window; Sedov 'L1_R' is the "
+          "relative shock-radius error; tin_wall errors are normalised by rho0, 930 m/s, 27.09 GPa. "
+          "A 'failed' row ends that method's series (finer resolutions not tried).", ""]
     for case in dict.fromkeys(r["case"] for r in rows):
         md.append(table(rows, case))
         md.append(f"![{case}]({case}.png)\n")
