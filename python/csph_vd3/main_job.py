@@ -35,10 +35,10 @@ def run_lammps_sph(workdir: Path, example="shock3d.lmp", screen=True) -> dict:
     workdir through the Python module; return the final state and the wall time of the run."""
     example = Path(lammps_paths()["LAMMPS_SRC"]) / EXAMPLE_DIR / example
     workdir.mkdir(parents=True, exist_ok=True)
+    lmp = lammps(screen=screen)  # before chdir: a relative LAMMPS_PLUGIN_PATH stays valid
     cwd = os.getcwd()
-    os.chdir(workdir)
+    os.chdir(workdir)  # the example writes its dumps and log into the current folder
     try:
-        lmp = lammps(screen=screen)
         t0 = time.perf_counter()
         lmp.file(str(example))
         wall = time.perf_counter() - t0
@@ -54,7 +54,7 @@ def run_lammps_sph(workdir: Path, example="shock3d.lmp", screen=True) -> dict:
         os.chdir(cwd)
     p = (GAMMA - 1.0) * rho * esph / mass  # LAMMPS SPH's esph is the internal energy of the particle
     return {"method": "LAMMPS SPH (sph/rhosum + sph/idealgas, fix sph)", "x": x, "rho": rho, "u": vx,
-            "p": p, "wall": wall, "natoms": n, "steps": int(steps)}
+            "p": p, "volume": mass / rho, "wall": wall, "natoms": n, "steps": int(steps)}
 
 
 def plot(results, png: Path):
@@ -85,14 +85,15 @@ def main(argv=None):
     ap.add_argument("--out", type=Path, default=BUILD / "main_job", help="output folder (default build/main_job)")
     args = ap.parse_args(argv)
     res = run_lammps_sph(args.out / "lammps_sph")
-    err = l1_profile(res["x"], res["rho"], res["u"], res["p"], exact, WINDOW)
+    err = l1_profile(res["x"], res["rho"], res["u"], res["p"], exact, WINDOW, res["volume"])
     png = args.out / "shock_tube.png"
     plot([res], png)
     print("\n=== Shock tube against the exact Riemann solution ===")
     print(f"{'method':50s} {'particles':>9s} {'steps':>6s} {'L1(rho)':>9s} {'L1(u)':>9s} {'L1(p)':>9s} {'wall s':>8s}")
     print(f"{res['method']:50s} {res['natoms']:9d} {res['steps']:6d} {err['rho']:9.4f} {err['u']:9.4f} "
           f"{err['p']:9.4f} {res['wall']:8.2f}")
-    print(f"L1 = mean |f - f_exact| over the particles with {WINDOW[0]} <= x <= {WINDOW[1]} at t = {T_END}")
+    print(f"L1 = volume-weighted mean |f - f_exact| over the particles with {WINDOW[0]} <= x <= {WINDOW[1]}"
+          f" at t = {T_END}")
     print(f"figure: {png}")
     return 0
 

@@ -61,16 +61,17 @@ def test_exact_solution_matches_lammps_reference_file():
 
 def test_lammps_sph_shock_tube_baseline(tmp_path):
     """shock2d.lmp (2 008 particles, 400 steps) of the pinned LAMMPS against the exact solution.
-    Measured with this build: L1(rho) = 0.0117, L1(u) = 0.0228, L1(p) = 0.0141 (shock3d: 0.0110,
-    0.0217, 0.0130). The bounds allow 15 % above those, so a real change in the baseline or in
+    Measured with this build (volume-weighted L1): L1(rho) = 0.0122, L1(u) = 0.0217, L1(p) = 0.0138 (shock3d: 0.0116,
+    0.0204, 0.0131). The bounds allow 15 % above those, so a real change in the baseline or in
     the exact solver or in the error norm shows."""
     res = main_job.run_lammps_sph(tmp_path, example="shock2d.lmp", screen=False)
     assert res["natoms"] == 2008 and res["steps"] == 400
-    err = l1_profile(res["x"], res["rho"], res["u"], res["p"], main_job.exact, main_job.WINDOW)
+    err = l1_profile(res["x"], res["rho"], res["u"], res["p"], main_job.exact, main_job.WINDOW,
+                     res["volume"])
     assert err["n"] >= 780
-    assert err["rho"] < 0.0117 * 1.15
-    assert err["u"] < 0.0228 * 1.15
-    assert err["p"] < 0.0141 * 1.15
+    assert err["rho"] < 0.0122 * 1.15
+    assert err["u"] < 0.0217 * 1.15
+    assert err["p"] < 0.0138 * 1.15
 
 
 MELT = """
