@@ -33,6 +33,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -47,7 +48,7 @@ static const char *const LIMITER_NAMES[] = {"none", "minmod", "vanleer"};
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
-    comm_mode(COMM_RATES), nmax_grad(0), grho(nullptr), gp(nullptr), gc(nullptr), gv(nullptr)
+    comm_mode(COMM_RATES), nmax_grad(0), grad(nullptr), rhoinv(nullptr)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -70,10 +71,8 @@ PairCSPH::~PairCSPH()
     memory->destroy(gnorm);
     memory->destroy(wnorm);
   }
-  memory->destroy(grho);
-  memory->destroy(gp);
-  memory->destroy(gc);
-  memory->destroy(gv);
+  memory->destroy(grad);
+  memory->destroy(rhoinv);
 }
 
 void PairCSPH::allocate()
@@ -182,10 +181,11 @@ void PairCSPH::grow_grad()
 {
   if (atom->nmax <= nmax_grad) return;
   nmax_grad = atom->nmax;
-  memory->grow(grho, nmax_grad, 3, "csph:grad_rho");
-  memory->grow(gp, nmax_grad, 3, "csph:grad_p");
-  memory->grow(gc, nmax_grad, 3, "csph:grad_c");
-  memory->grow(gv, nmax_grad, 9, "csph:grad_v");
+  memory->grow(rhoinv, nmax_grad, "csph:rhoinv");
+  if (order == 2) {
+    memory->destroy(grad);
+    memory->create(grad, nmax_grad, NGRAD, "csph:grad");
+  }
 }
 
 PairCSPH::Loop PairCSPH::select_loop(bool energy) const
@@ -224,8 +224,12 @@ void PairCSPH::compute(int eflag, int vflag)
     if (kernel == WENDLAND_C4) density_sum<WENDLAND_C4>();
     if (kernel == CUBIC) density_sum<CUBIC>();
   }
+  grow_grad();
+  {
+    const double *rho = hub->rho_eval();
+    for (int i = 0; i < nall; i++) rhoinv[i] = 1.0 / rho[i];
+  }
   if (order == 2) {
-    grow_grad();
     if (kernel == WENDLAND_C2) gradients<WENDLAND_C2>();
     if (kernel == WENDLAND_C4) gradients<WENDLAND_C4>();
     if (kernel == CUBIC) gradients<CUBIC>();
@@ -307,47 +311,47 @@ template <int KERNEL> void PairCSPH::gradients()
   const double *c = hub->c();
   double **v = hub->v_eval();
 
-  for (int i = 0; i < nall; i++) {
-    for (int k = 0; k < 3; k++) grho[i][k] = gp[i][k] = gc[i][k] = 0.0;
-    for (int k = 0; k < 9; k++) gv[i][k] = 0.0;
-  }
+  if (nall) memset(&grad[0][0], 0, sizeof(double) * NGRAD * nall);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int itype = type[i];
-    const double voli = (rmass ? rmass[i] : mass[itype]) / rho[i];
+    const double voli = (rmass ? rmass[i] : mass[itype]) * rhoinv[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double f0[6] = {rho[i], p[i], c[i], v[i][0], v[i][1], v[i][2]};
     const int *jlist = list->firstneigh[i];
+    double gi[NGRAD] = {0.0};
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
-      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double dx = x[j][0] - xi, dy = x[j][1] - yi, dz = x[j][2] - zi;
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (rsq >= cutsq[itype][jtype]) continue;
       const double r = std::sqrt(rsq);
       // G/r times (x_j - x_i) = grad_i W_ij
       const double gr = gnorm[itype][jtype] * Kernel<KERNEL>::g(r * hinv[itype][jtype]) / r;
       const double gw[3] = {gr * dx, gr * dy, gr * dz};
-      const double volj = (rmass ? rmass[j] : mass[jtype]) / rho[j];
-      const double drho = rho[j] - rho[i], dp = p[j] - p[i], dc = c[j] - c[i];
-      const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
-      const bool jown = newton || j < nlocal;
+      const double volj = (rmass ? rmass[j] : mass[jtype]) * rhoinv[j];
+      const double df[6] = {rho[j] - f0[0], p[j] - f0[1],    c[j] - f0[2],
+                            v[j][0] - f0[3], v[j][1] - f0[4], v[j][2] - f0[5]};
+      double gij[NGRAD];
       for (int a = 0; a < 3; a++) {
-        grho[i][a] += volj * drho * gw[a];
-        gp[i][a] += volj * dp * gw[a];
-        gc[i][a] += volj * dc * gw[a];
-        for (int b = 0; b < 3; b++) gv[i][3 * a + b] += volj * dv[b] * gw[a];
-        if (jown) {
-          // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
-          grho[j][a] += voli * drho * gw[a];
-          gp[j][a] += voli * dp * gw[a];
-          gc[j][a] += voli * dc * gw[a];
-          for (int b = 0; b < 3; b++) gv[j][3 * a + b] += voli * dv[b] * gw[a];
-        }
+        gij[a] = df[0] * gw[a];
+        gij[3 + a] = df[1] * gw[a];
+        gij[6 + a] = df[2] * gw[a];
+        for (int b = 0; b < 3; b++) gij[9 + 3 * a + b] = df[3 + b] * gw[a];
+      }
+      for (int k = 0; k < NGRAD; k++) gi[k] += volj * gij[k];
+      if (newton || j < nlocal) {
+        // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
+        double *gj = grad[j];
+        for (int k = 0; k < NGRAD; k++) gj[k] += voli * gij[k];
       }
     }
+    for (int k = 0; k < NGRAD; k++) grad[i][k] += gi[k];
   }
   comm_mode = COMM_GRAD;
-  if (newton) comm->reverse_comm(this, 18);
-  comm->forward_comm(this, 18);
+  if (newton) comm->reverse_comm(this, NGRAD);
+  comm->forward_comm(this, NGRAD);
 }
 
 /* ----------------------------------------------------------------------
@@ -355,15 +359,18 @@ template <int KERNEL> void PairCSPH::gradients()
 ------------------------------------------------------------------------- */
 
 template <int RECON> static inline double limit(double s, double d);
+// branch-free: the signs of s and d are data, a mispredicted branch per pair costs more than
+// the arithmetic
 template <> inline double limit<PairCSPH::MINMOD>(double s, double d)
 {
-  if (s * d <= 0.0) return 0.0;
-  return std::fabs(s) < std::fabs(d) ? s : d;
+  const double as = std::fabs(s), ad = std::fabs(d);
+  const double m = as < ad ? as : ad;
+  return 0.5 * (std::copysign(m, s) + std::copysign(m, d));
 }
 template <> inline double limit<PairCSPH::VANLEER>(double s, double d)
 {
-  if (s * d <= 0.0) return 0.0;
-  return 2.0 * s * d / (s + d);
+  // harmonic mean 2sd/(s+d) when s, d have one sign, else 0
+  return (s * std::fabs(d) + std::fabs(s) * d) / (std::fabs(s) + std::fabs(d) + DBL_MIN);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -392,7 +399,7 @@ template <int RECON, int SOLVER, int KERNEL, int ENERGY> void PairCSPH::eval()
     const int itype = type[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double rhoi = rho[i], pi = p[i], ci = c[i];
+    const double rhoi = rho[i], pi = p[i], ci = c[i], rhoinvi = rhoinv[i];
     const double mi = rmass ? rmass[i] : mass[itype];
     const int *jlist = list->firstneigh[i];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
@@ -416,27 +423,21 @@ template <int RECON, int SOLVER, int KERNEL, int ENERGY> void PairCSPH::eval()
       if constexpr (RECON != FIRST) {
         // reconstruct rho, u, P, c to the pair midpoint; keep first order if non-physical
         const double hr = 0.5 * r;
-        const double *gi, *gj;
-        gi = grho[i], gj = grho[j];
+        const double *gi = grad[i], *gj = grad[j];
         const double dr = 0.5 * (rhoj - rhoi);
         const double rl = rhoi + limit<RECON>(hr * (gi[0] * ex + gi[1] * ey + gi[2] * ez), dr);
         const double rr = rhoj - limit<RECON>(hr * (gj[0] * ex + gj[1] * ey + gj[2] * ez), dr);
-        gi = gp[i], gj = gp[j];
         const double dp = 0.5 * (p[j] - pi);
-        const double pl = pi + limit<RECON>(hr * (gi[0] * ex + gi[1] * ey + gi[2] * ez), dp);
-        const double pr = p[j] - limit<RECON>(hr * (gj[0] * ex + gj[1] * ey + gj[2] * ez), dp);
-        gi = gc[i], gj = gc[j];
+        const double pl = pi + limit<RECON>(hr * (gi[3] * ex + gi[4] * ey + gi[5] * ez), dp);
+        const double pr = p[j] - limit<RECON>(hr * (gj[3] * ex + gj[4] * ey + gj[5] * ez), dp);
         const double dc = 0.5 * (c[j] - ci);
-        const double cl = ci + limit<RECON>(hr * (gi[0] * ex + gi[1] * ey + gi[2] * ez), dc);
-        const double cr = c[j] - limit<RECON>(hr * (gj[0] * ex + gj[1] * ey + gj[2] * ez), dc);
-        gi = gv[i], gj = gv[j];
-        const double e3[3] = {ex, ey, ez};
-        double si = 0.0, sj = 0.0;
-        for (int a = 0; a < 3; a++)
-          for (int b = 0; b < 3; b++) {
-            si += e3[a] * gi[3 * a + b] * e3[b];
-            sj += e3[a] * gj[3 * a + b] * e3[b];
-          }
+        const double cl = ci + limit<RECON>(hr * (gi[6] * ex + gi[7] * ey + gi[8] * ez), dc);
+        const double cr = c[j] - limit<RECON>(hr * (gj[6] * ex + gj[7] * ey + gj[8] * ez), dc);
+        // e.grad(v).e
+        const double si = ex * (gi[9] * ex + gi[10] * ey + gi[11] * ez) +
+            ey * (gi[12] * ex + gi[13] * ey + gi[14] * ez) + ez * (gi[15] * ex + gi[16] * ey + gi[17] * ez);
+        const double sj = ex * (gj[9] * ex + gj[10] * ey + gj[11] * ez) +
+            ey * (gj[12] * ex + gj[13] * ey + gj[14] * ez) + ez * (gj[15] * ex + gj[16] * ey + gj[17] * ez);
         const double du = 0.5 * (uj - ui);
         const double ul = ui + limit<RECON>(hr * si, du);
         const double ur = uj - limit<RECON>(hr * sj, du);
@@ -451,7 +452,7 @@ template <int RECON, int SOLVER, int KERNEL, int ENERGY> void PairCSPH::eval()
       if (ps < pf) ps = pf;
 
       const double mj = rmass ? rmass[j] : mass[jtype];
-      const double w = 2.0 * G / (rhoi * rhoj);
+      const double w = 2.0 * G * rhoinvi * rhoinv[j];
       const double fp = w * mi * mj * ps;
       fxi -= fp * ex;
       fyi -= fp * ey;
@@ -481,12 +482,7 @@ int PairCSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list[k];
-    for (int a = 0; a < 3; a++) {
-      buf[m++] = grho[j][a];
-      buf[m++] = gp[j][a];
-      buf[m++] = gc[j][a];
-    }
-    for (int a = 0; a < 9; a++) buf[m++] = gv[j][a];
+    for (int a = 0; a < NGRAD; a++) buf[m++] = grad[j][a];
   }
   return m;
 }
@@ -495,12 +491,7 @@ void PairCSPH::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    for (int a = 0; a < 3; a++) {
-      grho[i][a] = buf[m++];
-      gp[i][a] = buf[m++];
-      gc[i][a] = buf[m++];
-    }
-    for (int a = 0; a < 9; a++) gv[i][a] = buf[m++];
+    for (int a = 0; a < NGRAD; a++) grad[i][a] = buf[m++];
   }
 }
 
@@ -517,12 +508,7 @@ int PairCSPH::pack_reverse_comm(int n, int first, double *buf)
     } else if (comm_mode == COMM_RHO) {
       buf[m++] = rho[i];
     } else {
-      for (int a = 0; a < 3; a++) {
-        buf[m++] = grho[i][a];
-        buf[m++] = gp[i][a];
-        buf[m++] = gc[i][a];
-      }
-      for (int a = 0; a < 9; a++) buf[m++] = gv[i][a];
+      for (int a = 0; a < NGRAD; a++) buf[m++] = grad[i][a];
     }
   }
   return m;
@@ -542,12 +528,7 @@ void PairCSPH::unpack_reverse_comm(int n, int *list, double *buf)
     } else if (comm_mode == COMM_RHO) {
       rho[j] += buf[m++];
     } else {
-      for (int a = 0; a < 3; a++) {
-        grho[j][a] += buf[m++];
-        gp[j][a] += buf[m++];
-        gc[j][a] += buf[m++];
-      }
-      for (int a = 0; a < 9; a++) gv[j][a] += buf[m++];
+      for (int a = 0; a < NGRAD; a++) grad[j][a] += buf[m++];
     }
   }
 }
@@ -603,5 +584,5 @@ void PairCSPH::read_restart(FILE *fp)
 
 double PairCSPH::memory_usage()
 {
-  return (double) nmax_grad * 18 * sizeof(double);
+  return (double) nmax_grad * (NGRAD + 1) * sizeof(double);
 }

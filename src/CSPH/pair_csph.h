@@ -51,7 +51,11 @@ class PairCSPH : public Pair {
 
   int comm_mode;
   int nmax_grad;
-  double **grho, **gp, **gc, **gv;    // particle gradients (order 2): gv[i][3a+b] = dv_b/dx_a
+  // particle gradients (order 2), one row per atom: [0,3) rho, [3,6) P, [6,9) c,
+  // [9,18) v with grad[i][9 + 3a + b] = dv_b/dx_a
+  static constexpr int NGRAD = 18;
+  double **grad;
+  double *rhoinv;    // 1/rho of local + ghost atoms
 
   void allocate();
   void grow_grad();
