@@ -124,6 +124,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=100)
     ap.add_argument("--methods", nargs="*", default=list(METHODS))
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="run each cost point this many times and keep the fastest (shared machine)")
     ap.add_argument("--skip-tube", action="store_true")
     ap.add_argument("--skip-cost", action="store_true")
     ap.add_argument("--out", default=str(HERE / "results"))
@@ -138,7 +140,8 @@ def main():
             for support in (2.4, 4.0):
                 for meth in a.methods:
                     try:
-                        r = cost(meth, dim, n, support, a.steps)
+                        r = min((cost(meth, dim, n, support, a.steps) for _ in range(a.repeat)),
+                                key=lambda q: q["wall_s"])
                     except RunError as err:
                         print(f"[perf] FAILED {err}", flush=True)
                         continue
@@ -157,7 +160,8 @@ def main():
         for meth in ("lammps-sph", "csph-o1-acoustic"):
             try:
                 one = next(r for r in rows if r["method"] == meth and r["dim"] == 3 and r["support"] == 4.0)
-                two = cost(meth, 3, 24, 4.0, a.steps, nprocs=2)
+                two = min((cost(meth, 3, 24, 4.0, a.steps, nprocs=2) for _ in range(a.repeat)),
+                          key=lambda q: q["wall_s"])
             except (RunError, StopIteration):
                 continue
             speed.append({"method": meth, "wall_1": one["wall_s"], "wall_2": two["wall_s"],

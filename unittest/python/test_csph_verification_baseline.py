@@ -16,18 +16,19 @@ def sod100(tmp_path_factory):
 
 
 def test_lammps_sph_sod_error_within_measured(sod100):
-    """Convergence table of LAMMPS SPH on this set-up (bench/csph_verification/results, support
-    4 spacings, alpha 0.75): L1(rho) = 0.0211 / 0.0147 / 0.0133 / 0.0128 at 50 / 100 / 200 / 400
-    particles per unit length (it saturates: the quartic summation kernel and the Lucy force
-    kernel of LAMMPS SPH are not the same kernel).  At 100 we accept up to 0.017 (measured
-    0.0147 plus 15 %), which is still well below the coarser level's 0.0211, so losing a level
-    of accuracy fails the test; and at least 0.010, since a much smaller error would mean that
-    the exact solution or the measurement changed, not LAMMPS."""
+    """Convergence table of LAMMPS SPH on this set-up (bench/csph_verification/results/README.md,
+    support 4 spacings, alpha 0.75, Courant 0.3): L1(rho) = 0.0206 / 0.0146 / 0.0134 / 0.0129 at
+    50 / 100 / 200 / 400 particles per unit length (it saturates: LAMMPS SPH sums density with
+    a quartic kernel but takes forces from the Lucy kernel, and its rarefaction keeps an O(1)
+    kink).  At 100 we accept up to 0.017 (measured 0.0146 plus 15 %), still well below the
+    coarser level's 0.0206, so losing a level of accuracy fails the test; and at least 0.010,
+    since a much smaller error would mean that the exact solution or the measurement changed,
+    not LAMMPS.  (Courant 0.1 gives 0.0147: the step size is not what limits the error.)"""
     m = sod100
     assert m.particles % 4 == 0 and m.particles > 400  # 4 rows, window plus padding
     assert abs(m.t_final - 0.2) < 1e-12
     assert 0.010 < m.l1["rho"] < 0.017, m.l1
-    assert m.l1["u"] < 0.036 and m.l1["p"] < 0.018, m.l1  # measured 0.0309, 0.0149 (+15 %)
+    assert m.l1["u"] < 0.036 and m.l1["p"] < 0.018, m.l1  # measured 0.0308, 0.0148 (+15 %)
 
 
 def test_lammps_sph_sod_waves_where_exact(sod100):
