@@ -399,6 +399,7 @@ void FixCSPH::end_of_step()
 void FixCSPH::choose_dt(bool first)
 {
   const double *c = this->c();
+  const double *rho = this->rho();
   double **v = atom->v;
   double **f = atom->f;
   const double *rmass = atom->rmass;
@@ -413,10 +414,10 @@ void FixCSPH::choose_dt(bool first)
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double h = pair->h_type(type[i]);
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    const double h = pair->h_particle(type[i], m, rho[i]);
     const double vel = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     double dt = cfl * h / (c[i] + vel);
-    const double m = rmass ? rmass[i] : mass[type[i]];
     const double a = std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]) / m;
     if (a > 0.0) dt = std::min(dt, fcfl * std::sqrt(h / a));
     if (!(dt >= mine.dt)) {    // also catches NaN

@@ -48,7 +48,8 @@ static const char *const LIMITER_NAMES[] = {"none", "minmod", "vanleer"};
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
-    comm_mode(COMM_RATES), nmax_grad(0), grad(nullptr), rhoinv(nullptr)
+    comm_mode(COMM_RATES), nmax_grad(0), grad(nullptr), rhoinv(nullptr), hatom(nullptr), eta(0.0),
+    knorm(0.0), dimension(3)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -73,6 +74,7 @@ PairCSPH::~PairCSPH()
   }
   memory->destroy(grad);
   memory->destroy(rhoinv);
+  memory->destroy(hatom);
 }
 
 void PairCSPH::allocate()
@@ -117,6 +119,16 @@ void PairCSPH::settings(int narg, char **arg)
     } else if (kw == "order") {
       order = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (order != 1 && order != 2) error->all(FLERR, iarg + 1, "Pair csph order must be 1 or 2");
+    } else if (kw == "h") {
+      if (val == "fixed") {
+        eta = 0.0;
+      } else if (val == "adaptive") {
+        if (iarg + 2 >= narg) utils::missing_cmd_args(FLERR, "pair_style csph h adaptive", error);
+        eta = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (!(eta > 0.0)) error->all(FLERR, iarg + 2, "Pair csph h adaptive eta must be > 0");
+        iarg++;
+      } else
+        error->all(FLERR, iarg + 1, "Unknown pair csph h option {} (fixed, adaptive)", val);
     } else if (kw == "limiter") {
       if (val == "minmod")
         limiter = MINMOD;
@@ -156,6 +168,12 @@ void PairCSPH::init_style()
   if (hubs.empty()) error->all(FLERR, "Pair style csph requires fix csph");
   hub = dynamic_cast<FixCSPH *>(hubs[0]);
   hub->require_gas(solver == EXACT ? "pair_style csph solver exact" : "");
+  if (eta > 0.0 && hub->summation())
+    error->all(FLERR, "Pair csph h adaptive requires fix csph density continuity");
+  dimension = domain->dimension;
+  if (kernel == WENDLAND_C2) knorm = Kernel<WENDLAND_C2>::norm(dimension);
+  if (kernel == WENDLAND_C4) knorm = Kernel<WENDLAND_C4>::norm(dimension);
+  if (kernel == CUBIC) knorm = Kernel<CUBIC>::norm(dimension);
   neighbor->add_request(this);
 }
 
@@ -182,6 +200,7 @@ void PairCSPH::grow_grad()
   if (atom->nmax <= nmax_grad) return;
   nmax_grad = atom->nmax;
   memory->grow(rhoinv, nmax_grad, "csph:rhoinv");
+  if (eta > 0.0) memory->grow(hatom, nmax_grad, "csph:h");
   if (order == 2) {
     memory->destroy(grad);
     memory->create(grad, nmax_grad, NGRAD, "csph:grad");
@@ -190,7 +209,10 @@ void PairCSPH::grow_grad()
 
 PairCSPH::Loop PairCSPH::select_loop(bool energy) const
 {
-#define CSPH_E(R, S, K) (energy ? &PairCSPH::eval<R, S, K, 1> : &PairCSPH::eval<R, S, K, 0>)
+#define CSPH_E(R, S, K)                                                           \
+  (eta > 0.0 ? (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | F_HVAR>               \
+                       : &PairCSPH::eval<R, S, K, F_HVAR>)                         \
+             : (energy ? &PairCSPH::eval<R, S, K, F_ENERGY> : &PairCSPH::eval<R, S, K, 0>))
 #define CSPH_K(R, S)                                                         \
   (kernel == WENDLAND_C2 ? CSPH_E(R, S, WENDLAND_C2)                         \
                          : (kernel == WENDLAND_C4 ? CSPH_E(R, S, WENDLAND_C4) \
@@ -228,11 +250,19 @@ void PairCSPH::compute(int eflag, int vflag)
   {
     const double *rho = hub->rho_eval();
     for (int i = 0; i < nall; i++) rhoinv[i] = 1.0 / rho[i];
+    if (eta > 0.0) {
+      const int *type = atom->type;
+      const double *rmass = atom->rmass;
+      const double *mass = atom->mass;
+      for (int i = 0; i < nall; i++)
+        hatom[i] = h_particle(type[i], rmass ? rmass[i] : mass[type[i]], rho[i]);
+    }
   }
   if (order == 2) {
-    if (kernel == WENDLAND_C2) gradients<WENDLAND_C2>();
-    if (kernel == WENDLAND_C4) gradients<WENDLAND_C4>();
-    if (kernel == CUBIC) gradients<CUBIC>();
+    const bool hv = eta > 0.0;
+    if (kernel == WENDLAND_C2) hv ? gradients<WENDLAND_C2, 1>() : gradients<WENDLAND_C2, 0>();
+    if (kernel == WENDLAND_C4) hv ? gradients<WENDLAND_C4, 1>() : gradients<WENDLAND_C4, 0>();
+    if (kernel == CUBIC) hv ? gradients<CUBIC, 1>() : gradients<CUBIC, 0>();
   }
 
   (this->*select_loop(hub->energy_equation()))();
@@ -297,7 +327,7 @@ template <int KERNEL> void PairCSPH::density_sum()
    particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of rho, P, c, v
 ------------------------------------------------------------------------- */
 
-template <int KERNEL> void PairCSPH::gradients()
+template <int KERNEL, int HVAR> void PairCSPH::gradients()
 {
   double **x = atom->x;
   const int *type = atom->type;
@@ -326,9 +356,11 @@ template <int KERNEL> void PairCSPH::gradients()
       const double dx = x[j][0] - xi, dy = x[j][1] - yi, dz = x[j][2] - zi;
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (rsq >= cutsq[itype][jtype]) continue;
+      double hi, gn;
+      if (!pair_kernel<HVAR>(i, j, itype, jtype, rsq, hi, gn)) continue;
       const double r = std::sqrt(rsq);
       // G/r times (x_j - x_i) = grad_i W_ij
-      const double gr = gnorm[itype][jtype] * Kernel<KERNEL>::g(r * hinv[itype][jtype]) / r;
+      const double gr = gn * Kernel<KERNEL>::g(r * hi) / r;
       const double gw[3] = {gr * dx, gr * dy, gr * dz};
       const double volj = (rmass ? rmass[j] : mass[jtype]) * rhoinv[j];
       const double df[6] = {rho[j] - f0[0], p[j] - f0[1],    c[j] - f0[2],
@@ -375,7 +407,7 @@ template <> inline double limit<PairCSPH::VANLEER>(double s, double d)
 
 /* ---------------------------------------------------------------------- */
 
-template <int RECON, int SOLVER, int KERNEL, int ENERGY> void PairCSPH::eval()
+template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
 {
   double **x = atom->x;
   double **f = atom->f;
@@ -410,10 +442,12 @@ template <int RECON, int SOLVER, int KERNEL, int ENERGY> void PairCSPH::eval()
       const double dx = x[j][0] - xi, dy = x[j][1] - yi, dz = x[j][2] - zi;
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (rsq >= cutsq[itype][jtype]) continue;
+      double hi, gn;
+      if (!pair_kernel<FLAGS & F_HVAR>(i, j, itype, jtype, rsq, hi, gn)) continue;
       const double r = std::sqrt(rsq);
       const double rinv = 1.0 / r;
       const double ex = dx * rinv, ey = dy * rinv, ez = dz * rinv;
-      const double G = gnorm[itype][jtype] * Kernel<KERNEL>::g(r * hinv[itype][jtype]);
+      const double G = gn * Kernel<KERNEL>::g(r * hi);
       const double ui = vxi * ex + vyi * ey + vzi * ez;
       const double uj = v[j][0] * ex + v[j][1] * ey + v[j][2] * ez;
       const double rhoj = rho[j];
@@ -458,20 +492,20 @@ template <int RECON, int SOLVER, int KERNEL, int ENERGY> void PairCSPH::eval()
       fyi -= fp * ey;
       fzi -= fp * ez;
       drhoi += w * rhoi * rhoi * mj * (ui - us);
-      if (ENERGY) dei -= w * mj * ps * us;
+      if (FLAGS & F_ENERGY) dei -= w * mj * ps * us;
       if (newton || j < nlocal) {
         f[j][0] += fp * ex;
         f[j][1] += fp * ey;
         f[j][2] += fp * ez;
         drho[j] += w * rhoj * rhoj * mi * (us - uj);
-        if (ENERGY) de[j] += w * mi * ps * us;
+        if (FLAGS & F_ENERGY) de[j] += w * mi * ps * us;
       }
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
     f[i][2] += fzi;
     drho[i] += drhoi;
-    if (ENERGY) de[i] += dei;
+    if (FLAGS & F_ENERGY) de[i] += dei;
   }
 }
 

@@ -16,6 +16,8 @@ PairStyle(csph,PairCSPH);
 
 #include "pair.h"
 
+#include <cmath>
+
 namespace LAMMPS_NS {
 
 // Godunov SPH (Parshikov-Medin contact SPH): each pair exchanges momentum, energy and
@@ -40,6 +42,13 @@ class PairCSPH : public Pair {
   double memory_usage() override;
 
   double h_type(int t) const { return h[t][t]; }
+  // smoothing length of a particle of type t, mass m, density rho
+  double h_particle(int t, double m, double rho) const
+  {
+    if (eta <= 0.0) return h[t][t];
+    const double hv = eta * (dimension == 3 ? std::cbrt(m / rho) : std::sqrt(m / rho));
+    return hv < h[t][t] ? hv : h[t][t];
+  }
   int kernel_type() const { return kernel; }
 
   enum { FIRST = 0, MINMOD = 1, VANLEER = 2 };
@@ -56,12 +65,33 @@ class PairCSPH : public Pair {
   static constexpr int NGRAD = 18;
   double **grad;
   double *rhoinv;    // 1/rho of local + ghost atoms
+  double *hatom;     // per-particle smoothing length (h adaptive)
+  double eta;        // h = eta (m/rho)^(1/d), capped by the pair_coeff h; 0 = fixed h
+  double knorm;      // kernel normalisation A_d
+  int dimension;
 
   void allocate();
   void grow_grad();
-  template <int RECON, int SOLVER, int KERNEL, int ENERGY> void eval();
+  // FLAGS: bit 0 = energy equation, bit 1 = per-particle smoothing length
+  enum { F_ENERGY = 1, F_HVAR = 2 };
+  template <int RECON, int SOLVER, int KERNEL, int FLAGS> void eval();
   template <int KERNEL> void density_sum();
-  template <int KERNEL> void gradients();
+  template <int KERNEL, int HVAR> void gradients();
+  template <int HVAR>
+  inline bool pair_kernel(int i, int j, int itype, int jtype, double rsq, double &hi,
+                          double &gn) const
+  {
+    if (HVAR) {
+      const double hij = 0.5 * (hatom[i] + hatom[j]);
+      if (rsq >= 4.0 * hij * hij) return false;
+      hi = 1.0 / hij;
+      gn = knorm * hi * hi * hi * (dimension == 3 ? hi : 1.0);
+    } else {
+      hi = hinv[itype][jtype];
+      gn = gnorm[itype][jtype];
+    }
+    return true;
+  }
   using Loop = void (PairCSPH::*)();
   Loop select_loop(bool energy) const;
 };

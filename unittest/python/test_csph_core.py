@@ -70,6 +70,7 @@ VARIANTS = [
     "solver hllc order 2 limiter vanleer",
     "solver exact order 2 limiter minmod kernel wendland/c4",
     "solver acoustic order 1 kernel cubic",
+    "solver hllc order 2 limiter vanleer h adaptive 1.3",
 ]
 
 
@@ -111,7 +112,8 @@ def close(a, b, rel=1e-10):
         np.testing.assert_allclose(a[k], b[k], rtol=rel, atol=rel * scale, err_msg=k)
 
 
-@pytest.mark.parametrize("pair", ["solver acoustic order 1", "solver hllc order 2 limiter vanleer"])
+@pytest.mark.parametrize("pair", ["solver acoustic order 1", "solver hllc order 2 limiter vanleer",
+                                  "solver exact order 2 h adaptive 1.3"])
 def test_newton_on_off(run, pair):
     on = run(periodic_gas(pair=pair, steps=200, newton="on"))
     off = run(periodic_gas(pair=pair, steps=200, newton="off"))
@@ -122,7 +124,7 @@ def test_newton_on_off(run, pair):
 
 @pytest.mark.parametrize("nprocs", [2, 4])
 def test_mpi_ranks_equal(run, nprocs, tmp_path):
-    pair = "solver acoustic order 2 limiter minmod"
+    pair = "solver acoustic order 2 limiter minmod h adaptive 1.3"
     one = run(periodic_gas(pair=pair, steps=200), nprocs=1, cwd=tmp_path / "np1")
     many = run(periodic_gas(pair=pair, steps=200), nprocs=nprocs, cwd=tmp_path / f"np{nprocs}")
     assert_ok(one)
@@ -270,12 +272,16 @@ def sod_l1(path, t):
     return (np.mean(np.abs(rho[m] - er)), np.mean(np.abs(vx[m] - eu)), np.mean(np.abs(p[m] - ep)))
 
 
-@pytest.mark.parametrize("pair,tol", [("solver acoustic order 1", 0.04),
-                                      ("solver hllc order 2 limiter vanleer", 0.04)])
-def test_sod_strip(run, tmp_path, pair, tol):
+# measured at dx = 0.005 (0.0025): fixed h = 1.6 dx order 1 0.029 (0.030), order 2 hllc/vanleer
+# 0.027 (0.026); h adaptive 1.6 (cap 3 dx): order 1 0.024 (0.022), order 2 hllc/vanleer 0.0071 (0.0070)
+@pytest.mark.parametrize("pair,h,tol", [("solver acoustic order 1", 1.6, 0.035),
+                                        ("solver hllc order 2 limiter vanleer", 1.6, 0.032),
+                                        ("solver acoustic order 1 h adaptive 1.6", 3.0, 0.028),
+                                        ("solver hllc order 2 limiter vanleer h adaptive 1.6", 3.0, 0.009)])
+def test_sod_strip(run, tmp_path, pair, h, tol):
     """2-D Sod strip to t = 0.2: L1(rho) on [0,1] against the exact solution; closed system
     (free ends) so mass, momentum and energy are conserved too."""
-    res = run(sod_input(pair=pair), cwd=tmp_path)
+    res = run(sod_input(pair=pair, h=h), cwd=tmp_path)
     assert_ok(res)
     c = cols(res)    # the run 0 after the halt: the final state
     t = c["Time"][-1]
