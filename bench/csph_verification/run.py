@@ -41,7 +41,7 @@ ERROR_KEY = {"sedov": "R"}  # the quantity on the work-precision plot (default r
 DEFAULT_METHODS = ["lammps-sph", "csph-o1-acoustic", "csph-o1-hllc", "csph-o2-acoustic-minmod",
                    "csph-o2-hllc-vanleer"]
 # Noh: gamma = 5/3 but LAMMPS sph/idealgas has gamma = 1.4 fixed; tin: no Mie-Grueneisen EOS
-CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall", "vacuum"}
+CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall"}
 
 
 def measure(cases, methods, out, budget):

@@ -131,6 +131,14 @@ def test_dense_gas_into_vacuum_runs(tmp_path):
     assert m.extra["front"] > 0.0  # the gas did expand
 
 
+@DEFECT_RAREFACTION
+def test_dense_gas_into_vacuum_accuracy(tmp_path):
+    """Requirement: at least LAMMPS SPH's accuracy on the same expansion (L1(rho) = 0.040 at
+    100/unit over the fan, -0.5 < x < 0.4); CSPH o1 measures 0.103 (0.063 at 400/unit)."""
+    m = run_case("vacuum", "csph-o1-acoustic", 100, cwd=tmp_path)
+    assert m.l1["rho"] <= 0.040, m.l1
+
+
 def test_nonphysical_state_stops_with_named_error(tmp_path):
     """A step far beyond the CFL limit makes the state non-physical: LAMMPS stops with an
     error naming the atom, the step and the quantity, never writes NaNs."""

@@ -77,3 +77,15 @@ def test_input_places_particles_symmetric_about_interface():
     text, mats = input_text(RIEMANN["sod"], method("lammps-sph"), 100)
     assert "lattice sq 10000.0 origin 0.5 0.5 0.0" in text  # spacing 0.01, x0 + (k+1/2) dx
     assert mats[1].mass / mats[2].mass == pytest.approx(8.0)
+
+
+def test_measurement_under_mpi_matches_serial(sod100, tmp_path):
+    """The case runner gathers the final state through write_dump, so a 2-rank run is measured
+    like a serial one.  LAMMPS SPH is not bitwise reproducible across summation orders: in
+    serial, switching off atom sorting alone (atom_modify sort 0 0) moves single particle
+    densities by up to 0.024 at the contact; 2 ranks move L1(rho) by 0.16 % (0.014657 vs
+    0.014634).  Tolerance 2 %: far below the 40 % between resolution levels."""
+    m2 = shock_tube(100, nprocs=2, cwd=tmp_path)
+    assert m2.nprocs == 2 and m2.particles == sod100.particles and m2.steps == sod100.steps
+    for k in ("rho", "u", "p"):
+        assert m2.l1[k] == pytest.approx(sod100.l1[k], rel=0.02)

@@ -88,10 +88,11 @@ class LammpsSPH(Method):
     def run(self, t_end, dt):
         n = max(1, int(np.ceil(t_end / dt)))
         return (f"timestep {float(t_end / n)!r}\nthermo {max(1, n // 10)}\n"
-                f"thermo_style custom step time cpu\nrun {n}\n")
+                f"thermo_style custom step time cpu\nrun {n}\n"
+                "print \"CASE_FINAL_TIME $(time:%.17g)\"\n")
 
     def dump(self):
-        return "write_dump all custom final.dump id type mass x y z vx vy vz c_rho c_e modify sort id\n"
+        return "write_dump all custom final.dump id type mass x y z vx vy vz c_rho c_e modify sort id format float %.15g\n"
 
     def state(self, d, mats):
         m = d["mass"]
@@ -144,7 +145,7 @@ class CSPH(Method):
 
     def dump(self):
         return ("write_dump all custom final.dump id type mass x y z vx vy vz "
-                "d_csph_rho d_csph_e d_csph_p modify sort id\n")
+                "d_csph_rho d_csph_e d_csph_p modify sort id format float %.15g\n")
 
     def state(self, d, mats):
         return {"x": d["x"], "y": d["y"], "z": d["z"], "vx": d["vx"], "vy": d["vy"],

@@ -1,4 +1,5 @@
-"""Stiff and extreme cases (CSPH only: they need the Mie-Grueneisen EOS or a vacuum):
+"""Stiff and extreme cases (CSPH only, they need the Mie-Grueneisen EOS; 'vacuum' also runs
+with LAMMPS SPH):
   vacuum     ideal gas (rho 1, p 1, gamma 1.4) slab x < 0 expanding into vacuum (free end),
              t = 0.15; exact rarefaction into vacuum (front at 2c/(gamma-1) t).
   tin_rest   Mie-Grueneisen tin (rho0 7290, c0 2610, s 1.49, Gamma0 2.3; materials.md) at rest,
@@ -65,7 +66,7 @@ def input_text(case, meth, resolution, support=None):
         text = strip(meth, [(-1.0, 0.0, 1, 1.0, 2.5, 0.0)], dx, mats, "lj")
         c = np.sqrt(1.4)
         return text + meth.physics(dx, support, 2) + "fix quasi1d all setforce NULL 0.0 0.0\n" + \
-            meth.run(0.15, 0.1 * dx / (5 * c)) + meth.dump(), mats, dx
+            meth.run(0.15, (0.1 if meth.adaptive else meth.cfl) * dx / (5 * c)) + meth.dump(), mats, dx
     if case == "tin_rest":
         dx = 1e-3 / resolution
         mats = {1: Material(SN["rho0"] * dx * dx, eos=SN_EOS)}
