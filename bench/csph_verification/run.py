@@ -34,14 +34,15 @@ RESOLUTIONS = {
     "noh_planar": (50, 100, 200, 400),
     "noh_cyl": (20, 30, 40, 60),
     "sedov": (20, 30, 40, 60),
+    "sedov_53": (20, 30, 40, 60),
     "tin_wall": (50, 100, 200, 400),
     "vacuum": (50, 100, 200, 400),
 }
-ERROR_KEY = {"sedov": "R"}  # the quantity on the work-precision plot (default rho)
+ERROR_KEY = {"sedov": "R", "sedov_53": "R"}  # the quantity on the work-precision plot (default rho)
 DEFAULT_METHODS = ["lammps-sph", "csph-o1-acoustic", "csph-o1-hllc", "csph-o2-acoustic-minmod",
                    "csph-o2-hllc-vanleer"]
 # Noh: gamma = 5/3 but LAMMPS sph/idealgas has gamma = 1.4 fixed; tin: no Mie-Grueneisen EOS
-CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall"}
+CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall", "sedov_53"}
 
 
 def measure(cases, methods, out, budget):

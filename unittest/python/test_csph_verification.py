@@ -82,12 +82,23 @@ def test_noh_cylindrical_runs_and_compresses(tmp_path):
     assert m.extra["plateau"] > 6.0, m.extra
 
 
-@DEFECT_RAREFACTION
-def test_sedov_shock_radius(tmp_path):
-    """Requirement: shock radius within 5 % of xi0 (E t^2/rho0)^(1/4) = 0.70 at 30/unit
-    (measured 14 % low with o2-hllc; the first-order acoustic run fails with rho < 0)."""
-    m = run_case("sedov", "csph-o2-hllc", 30, cwd=tmp_path)
-    assert m.l1["R"] < 0.05, m.extra
+@pytest.mark.parametrize("case", ["sedov", "sedov_53"])
+def test_sedov_shock_radius(case, tmp_path):
+    """Shock radius against xi0 (E t^2/rho0)^(1/4) = 0.70 (xi0 = 1.00402 for gamma 1.4,
+    1.15379 for 5/3) at 20 particles/unit (1600 particles), second order: measured 0.4 % /
+    0.2 % (0.97 % with the plugin of 22:12); first order HLLC is 8.5 % / 4.5 % low.  Tolerance
+    3 % = 0.4 spacings at R = 0.7."""
+    m = run_case(case, "csph-o2-acoustic", 20, cwd=tmp_path)
+    _physical(m)
+    assert m.l1["R"] < 0.03, m.extra
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "Sedov at 30/unit stops with 'CSPH non-physical state' (o2-hllc-vanleer: e < 0 at step 15;"
+    " o1-acoustic, o2-acoustic: density < 0) - the hot spot"))
+def test_sedov_runs_at_30(tmp_path):
+    m = run_case("sedov", "csph-o2-hllc-vanleer", 30, cwd=tmp_path)
+    assert m.l1["R"] < 0.05
 
 
 def test_tin_at_rest_stays_at_rest(tmp_path):
@@ -110,6 +121,18 @@ def test_tin_onto_rigid_wall_930(meth, tmp_path):
     assert abs(m.extra["P_plateau"] / m.extra["P_exact"] - 1.0) < 0.08, m.extra
     assert abs(m.extra["rho_plateau"] / m.extra["rho_exact"] - 1.0) < 0.03, m.extra
     assert m.l1["rho"] < 0.03, m.l1  # normalised by rho0; measured 0.015 (o1), 0.0085 (o2)
+
+
+def test_tin_onto_lammps_wall_reflect_930(tmp_path):
+    """The same impact on a real wall: LAMMPS's fix wall/reflect at x = 0 (particles that cross
+    it have their normal velocity reversed; no wall particles).  Runs to the end, and the
+    shocked state matches the mirror set-up: measured P = 25.8 GPa (mirror 25.7), rho 9316
+    (mirror 9341) at 100/mm; same 8 % / 3 % tolerances."""
+    m = run_case("tin_wall_reflect", "csph-o1-acoustic", 100, cwd=tmp_path)
+    _physical(m, solid=True)
+    assert abs(m.extra["P_plateau"] / m.extra["P_exact"] - 1.0) < 0.08, m.extra
+    assert abs(m.extra["rho_plateau"] / m.extra["rho_exact"] - 1.0) < 0.03, m.extra
+    assert m.profile["x"].max() <= 0.0  # nothing leaked through the wall
 
 
 def test_tin_air_interface(tmp_path):

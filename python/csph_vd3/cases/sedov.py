@@ -1,4 +1,5 @@
-"""Sedov-Taylor blast in 2-D (cylindrical), gamma = 1.4: periodic square [-1, 1]^2, rho0 = 1,
+"""Sedov-Taylor blast in 2-D (cylindrical), gamma = 1.4 ('sedov') or 5/3 ('sedov_53', xi0 =
+1.15379; CSPH only, LAMMPS SPH has gamma = 1.4 fixed): periodic square [-1, 1]^2, rho0 = 1,
 cold background (e0 = 1e-5), E = 1 per unit length deposited as internal energy, evenly, in the
 particles with r < 2 dx (12 particles: the lattice is centred on the origin), run to t = 0.4865
 where the exact shock radius is R = xi0 (E t^2 / rho0)^(1/4) = 0.70 (xi0 = 1.00402).
@@ -12,18 +13,24 @@ from csph_vd3.cases.measure import Measurement, final_time, l1, loop_stats, read
 from csph_vd3.cases.methods import method as get_method
 from csph_vd3.exact import sedov as exact
 
-GAMMA = 1.4
+GAMMAS = {"sedov": 1.4, "sedov_53": 5.0 / 3.0}
 E_BLAST = 1.0
 E0 = 1e-5
 R_DEP = 2.0  # deposit radius in spacings
 R_TARGET = 0.70
-T_END = (R_TARGET / exact.xi0(2, GAMMA)) ** 2 * np.sqrt(1.0 / E_BLAST)
 WINDOW = 0.9
-CASES = {"sedov": 2}
+CASES = {"sedov": 2, "sedov_53": 2}
+
+
+def t_end(gamma):
+    """Time at which the exact shock radius is R_TARGET (rho0 = 1)."""
+    return (R_TARGET / exact.xi0(2, gamma)) ** 2 * np.sqrt(1.0 / E_BLAST)
 
 
 def input_text(case, meth, resolution, support=None):
     support = support or meth.support
+    GAMMA = GAMMAS[case]
+    T_END = t_end(GAMMA)
     dx = 1.0 / resolution
     lo, hi = (-1.0, -1.0), (1.0, 1.0)
     text, mats = box_lattice(meth, lo, hi, dx, "p p p", 1.0, GAMMA)
@@ -53,6 +60,8 @@ def shock_radius(r, rho, vol, dr):
 def run(case="sedov", method="csph-o1-acoustic", resolution=40, support=None, nprocs=1,
         cwd=None, keep_log=False) -> Measurement:
     meth = get_method(method) if isinstance(method, str) else method
+    GAMMA = GAMMAS[case]
+    T_END = t_end(GAMMA)
     text, mats, n_hot = input_text(case, meth, resolution, support)
     res, folder, pwall = run_input(text, nprocs=nprocs, cwd=cwd)
     wall, steps, natoms, np_, mem = loop_stats(res.stdout)

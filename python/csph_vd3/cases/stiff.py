@@ -28,7 +28,7 @@ U_WALL = 930.0
 # a round-off of ~1e-16 v^2 (5e-11 J/kg at 930 m/s), which is negative half of the time when e = 0
 # and then (rightly) stops the run.  1 J/kg adds Gamma0 rho0 e = 17 kPa, 6e-7 of the 27 GPa shock.
 E_TIN = 1.0
-CASES = {"vacuum", "tin_rest", "tin_wall", "tin_air"}
+CASES = {"vacuum", "tin_rest", "tin_wall", "tin_wall_reflect", "tin_air"}
 
 
 def tin_hugoniot(up):
@@ -86,6 +86,17 @@ def input_text(case, meth, resolution, support=None):
         t_end = 0.5e-3 / (tin_hugoniot(U_WALL)["Us"] - U_WALL)
         return text + meth.physics(dx, support, 2) + "fix quasi1d all setforce NULL 0.0 0.0\n" + \
             meth.run(t_end, 0.1 * dx / 5000.0) + meth.dump(), mats, dx
+    if case == "tin_wall_reflect":
+        # the same impact on LAMMPS's fix wall/reflect at x = 0 (only the left strip)
+        dx = 1e-3 / resolution
+        L = 1.5e-3
+        mats = {1: Material(SN["rho0"] * dx * dx, eos=SN_EOS)}
+        text = strip(meth, [(-L, 0.0, 1, SN["rho0"], E_TIN, U_WALL)], dx, mats, "si",
+                     boundary="f p p")
+        t_end = 0.5e-3 / (tin_hugoniot(U_WALL)["Us"] - U_WALL)
+        return text + meth.physics(dx, support, 2) + "fix quasi1d all setforce NULL 0.0 0.0\n" + \
+            "fix wall all wall/reflect xhi EDGE\n" + \
+            meth.run(t_end, 0.1 * dx / 5000.0) + meth.dump(), mats, dx
     if case == "tin_air":
         dx = 1e-3 / resolution
         e_air = AIR["p"] / ((AIR["gamma"] - 1.0) * AIR["rho"])
@@ -140,7 +151,7 @@ def run(case, method="csph-o1-acoustic", resolution=100, support=None, nprocs=1,
     elif case == "tin_rest":
         extra = {"max_speed_over_c0": float(np.max(np.hypot(st["vx"], st["vy"])) / SN["c0"]),
                  "max_rel_rho_change": float(np.max(np.abs(rho / (1.01 * SN["rho0"]) - 1.0)))}
-    elif case == "tin_wall":
+    elif case in ("tin_wall", "tin_wall_reflect"):
         h = tin_hugoniot(U_WALL)
         xs = (h["Us"] - U_WALL) * t
         rex = np.where(np.abs(x) < xs, h["rho"], SN["rho0"])
