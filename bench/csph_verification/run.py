@@ -40,7 +40,7 @@ RESOLUTIONS = {
 }
 ERROR_KEY = {"sedov": "R", "sedov_53": "R"}  # the quantity on the work-precision plot (default rho)
 DEFAULT_METHODS = ["lammps-sph", "csph-o1-acoustic", "csph-o1-hllc", "csph-o2-acoustic-minmod",
-                   "csph-o2-hllc-vanleer"]
+                   "csph-o2-hllc-vanleer", "csph-o1-acoustic-hadapt", "csph-o2-hllc-vanleer-hadapt"]
 # Noh: gamma = 5/3 but LAMMPS sph/idealgas has gamma = 1.4 fixed; tin: no Mie-Grueneisen EOS
 CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall", "sedov_53"}
 

@@ -4,8 +4,9 @@ dump, and the translation of the dump back to (x, v, rho, p, e).
 
 Names:  "lammps-sph"                       LAMMPS's SPH package (pair sph/rhosum + sph/idealgas,
                                            fix sph; gamma = 1.4 is hard-coded there)
-        "csph-o<1|2>-<solver>[-<limiter>]" our CSPH (fix csph, pair csph), e.g. csph-o1-acoustic,
-                                           csph-o2-hllc-vanleer (see /doc and csph-syntax)
+        "csph-o<1|2>-<solver>[-<limiter>][-hadapt]"  our CSPH (fix csph, pair csph), e.g.
+                                           csph-o1-acoustic, csph-o2-hllc-vanleer; -hadapt: per-
+                                           particle h = 1.6 (m/rho)^(1/d), at most 3 spacings
 The smoothing scale is given the same way for all methods: `support` = kernel support radius
 (interaction cut-off) in initial particle spacings, so equal `support` means equal neighbours.
 """
@@ -106,13 +107,16 @@ class CSPH(Method):
     stopped by fix halt once the simulated time reaches t_end."""
     atom_style = "atomic"
     adaptive = True
-    support = 2.4  # h = 1.2 dx, the CSPH default resolution (support 2h)
+    support = 3.2  # h = 1.6 dx (support 2h), the CSPH engineer's recommendation (1.2 dx is too few)
 
     def __init__(self, order=1, solver="acoustic", limiter=None, kernel="wendland/c2",
-                 kernel_radius=2.0, cfl=0.3, density="continuity"):
+                 kernel_radius=2.0, cfl=0.3, density="continuity", hadapt=None, hmax=3.0):
         self.order, self.solver, self.limiter = order, solver, limiter
         self.kernel, self.kernel_radius, self.cfl, self.density = kernel, kernel_radius, cfl, density
-        self.name = f"csph-o{order}-{solver}" + (f"-{limiter}" if limiter else "")
+        # per-particle h_i = hadapt (m_i/rho_i)^(1/d), capped at hmax spacings (pair_coeff)
+        self.hadapt, self.hmax = hadapt, hmax
+        self.name = f"csph-o{order}-{solver}" + (f"-{limiter}" if limiter else "") + \
+            ("-hadapt" if hadapt else "")
 
     def materials(self, mats):
         out = "".join(f"mass {t} {float(m.mass)!r}\n" for t, m in mats.items())
@@ -131,7 +135,10 @@ class CSPH(Method):
     def physics(self, dx, support, dim):
         h = support * dx / self.kernel_radius
         order = f"order {self.order}" + (f" limiter {self.limiter}" if self.limiter else "")
-        return (f"pair_style csph kernel {self.kernel} solver {self.solver} {order}\n"
+        hopt = ""
+        if self.hadapt:
+            hopt, h = f" h adaptive {float(self.hadapt)!r}", self.hmax * dx
+        return (f"pair_style csph kernel {self.kernel} solver {self.solver} {order}{hopt}\n"
                 f"pair_coeff * * {float(h)!r}\n"
                 f"neighbor {float(0.25 * support * dx)!r} bin\nneigh_modify every 1 delay 0 check yes\n")
 
@@ -158,7 +165,10 @@ def method(name: str) -> Method:
     if name == "lammps-sph":
         return LammpsSPH()
     parts = name.split("-")
+    hadapt = None
+    if parts[-1] == "hadapt":  # per-particle smoothing length, h_i = 1.6 (m_i/rho_i)^(1/d)
+        parts, hadapt = parts[:-1], 1.6
     if parts[0] == "csph" and len(parts) in (3, 4) and parts[1] in ("o1", "o2"):
         return CSPH(order=int(parts[1][1]), solver=parts[2],
-                    limiter=parts[3] if len(parts) == 4 else None)
+                    limiter=parts[3] if len(parts) == 4 else None, hadapt=hadapt)
     raise ValueError(f"unknown method {name!r}")
