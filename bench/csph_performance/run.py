@@ -128,6 +128,9 @@ def main():
                     help="run each cost point this many times and keep the fastest (shared machine)")
     ap.add_argument("--skip-tube", action="store_true")
     ap.add_argument("--skip-cost", action="store_true")
+    ap.add_argument("--tube-methods", nargs="*",
+                    default=["csph-o2-hllc-vanleer-hadapt", "csph-o1-acoustic-hadapt",
+                             "csph-o2-acoustic-minmod", "csph-o1-acoustic"])
     ap.add_argument("--out", default=str(HERE / "results"))
     a = ap.parse_args()
     out = Path(a.out)
@@ -172,7 +175,7 @@ def main():
         ref = lammps_example_tube()
         print(f"[perf] LAMMPS shock3d: {ref}", flush=True)
         tries = []
-        for meth in ("csph-o2-acoustic-minmod", "csph-o1-acoustic"):
+        for meth in a.tube_methods:
             for res in (1, 2, 3, 4, 6):
                 try:
                     m = shock_tube(res, method=meth, case="lammps_tube")
