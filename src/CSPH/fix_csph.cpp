@@ -37,11 +37,11 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static const char *const STATE_NAMES[] = {"csph_rho", "csph_e", "csph_p", "csph_c", "csph_drho",
-                                          "csph_de"};
+                                          "csph_de", "csph_epred"};
 
 FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), id_state(nullptr), nmax_eval(0), rho_p(nullptr), e_p(nullptr),
-    vp(nullptr), pair(nullptr), dt_first(0.0)
+    vp(nullptr), nmax_fpair(0), fpair(nullptr), pair(nullptr), dt_first(0.0)
 {
   const std::string units = update->unit_style;
   if (units != "si" && units != "cgs" && units != "micro" && units != "nano" && units != "lj")
@@ -54,6 +54,7 @@ FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
 
   cfl = 0.3;
   fcfl = 0.25;
+  vcfl = 0.5;
   dtmax = 0.0;
   dtmin = 0.0;
   adaptive = true;
@@ -70,6 +71,9 @@ FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
     } else if (kw == "fcfl") {
       fcfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (fcfl <= 0.0) error->all(FLERR, iarg + 1, "Fix csph fcfl must be > 0");
+    } else if (kw == "vcfl") {
+      vcfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (vcfl <= 0.0) error->all(FLERR, iarg + 1, "Fix csph vcfl must be > 0");
     } else if (kw == "dtmax") {
       dtmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (dtmax <= 0.0) error->all(FLERR, iarg + 1, "Fix csph dtmax must be > 0");
@@ -104,6 +108,7 @@ FixCSPH::~FixCSPH()
   memory->destroy(rho_p);
   memory->destroy(e_p);
   memory->destroy(vp);
+  memory->destroy(fpair);
 }
 
 /* ----------------------------------------------------------------------
@@ -127,13 +132,14 @@ void FixCSPH::post_constructor()
   idrho = atom->find_custom("csph_drho", flag, cols);
   ide = atom->find_custom("csph_de", flag, cols);
   iacc = atom->find_custom("csph_acc", flag, cols);
-  if (irho < 0 || ie < 0 || ip < 0 || ic < 0 || idrho < 0 || ide < 0 || iacc < 0)
+  iepred = atom->find_custom("csph_epred", flag, cols);
+  if (irho < 0 || ie < 0 || ip < 0 || ic < 0 || idrho < 0 || ide < 0 || iacc < 0 || iepred < 0)
     error->all(FLERR, "Fix csph could not create its per-atom state");
 }
 
 int FixCSPH::setmask()
 {
-  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
+  return INITIAL_INTEGRATE | PRE_FORCE | POST_FORCE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 double *FixCSPH::rho() const { return atom->dvector[irho]; }
@@ -162,6 +168,14 @@ void FixCSPH::init()
       eos_type[t] = ef->model.get();
       owner[t] = ef->id;
     }
+  }
+
+  // forces added before this fix's post_force would be taken for pair forces
+  for (auto *f : modify->get_fix_list()) {
+    if (f == this) break;
+    if (f->time_integrate == 0 && (modify->get_fix_mask(f) & POST_FORCE) && comm->me == 0)
+      error->warning(FLERR, "Fix {} adds forces before fix csph: define it after fix csph, or the "
+                     "energy equation counts its work as pair work", f->id);
   }
 
   // every type that has atoms in the group needs an EOS
@@ -272,8 +286,29 @@ void FixCSPH::setup_pre_force(int)
   }
 }
 
-void FixCSPH::setup(int)
+/* ----------------------------------------------------------------------
+   the pair forces alone (fix csph runs before the wall fixes defined after it): the energy
+   equation charges e only with the work of the pair forces; external forces change the
+   kinetic energy only
+------------------------------------------------------------------------- */
+
+void FixCSPH::post_force(int)
 {
+  if (atom->nmax > nmax_fpair) {
+    nmax_fpair = atom->nmax;
+    memory->grow(fpair, nmax_fpair, 3, "csph:fpair");
+  }
+  double **f = atom->f;
+  for (int i = 0; i < atom->nlocal; i++) {
+    fpair[i][0] = f[i][0];
+    fpair[i][1] = f[i][1];
+    fpair[i][2] = f[i][2];
+  }
+}
+
+void FixCSPH::setup(int vflag)
+{
+  post_force(vflag);
   if (summation_flag) {
     // keep the summed density as the state
     double *rho = this->rho();
@@ -294,6 +329,7 @@ void FixCSPH::initial_integrate(int)
   double **acc = atom->darray[iacc];
   double *rho = this->rho();
   double *e = this->e();
+  double *epred = atom->dvector[iepred];
   const double *drho = this->drho();
   const double *de = this->de();
   const double *rmass = atom->rmass;
@@ -304,15 +340,19 @@ void FixCSPH::initial_integrate(int)
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double minv = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
-    double ke = 0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    const double etot = e[i] + ke + dtf * de[i];
+    double work = 0.0;    // dt/2 vbar.a_pair: kinetic energy the pair gave this particle
     for (int k = 0; k < 3; k++) {
+      const double vold = v[i][k];
       acc[i][k] = f[i][k] * minv;
       v[i][k] += dtf * acc[i][k];
+      work += 0.5 * (vold + v[i][k]) * fpair[i][k];
     }
     if (energy_flag) {
-      ke = 0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-      e[i] = etot - ke;
+      e[i] += dtf * (de[i] - work * minv);
+      // energy of the predicted state (v + dt/2 a): stored now, before atoms migrate
+      double wp = 0.0;
+      for (int k = 0; k < 3; k++) wp += (v[i][k] + 0.5 * dtf * acc[i][k]) * fpair[i][k];
+      epred[i] = e[i] + dtf * (de[i] - wp * minv);
     }
     if (!summation_flag) rho[i] += dtf * drho[i];
     x[i][0] += dt * v[i][0];
@@ -329,24 +369,19 @@ void FixCSPH::pre_force(int)
 {
   grow_eval();
   const double dtf = 0.5 * update->dt;
+  const double *epred = atom->dvector[iepred];
   double **v = atom->v;
   double **acc = atom->darray[iacc];
   const double *rho = this->rho();
   const double *e = this->e();
   const double *drho = this->drho();
-  const double *de = this->de();
   const int *mask = atom->mask;
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (int k = 0; k < 3; k++) vp[i][k] = v[i][k] + dtf * acc[i][k];
     rho_p[i] = summation_flag ? rho[i] : rho[i] + dtf * drho[i];
-    if (energy_flag) {
-      const double ke = 0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-      const double kp = 0.5 * (vp[i][0] * vp[i][0] + vp[i][1] * vp[i][1] + vp[i][2] * vp[i][2]);
-      e_p[i] = e[i] + ke + dtf * de[i] - kp;
-    } else
-      e_p[i] = e[i];
+    e_p[i] = energy_flag ? epred[i] : e[i];
   }
   if (!summation_flag) {
     eos_local(rho_p, e_p);
@@ -372,16 +407,14 @@ void FixCSPH::final_integrate()
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
-    double ke = 0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    const double etot = e[i] + ke + dtf * de[i];
-    v[i][0] += dtfm * f[i][0];
-    v[i][1] += dtfm * f[i][1];
-    v[i][2] += dtfm * f[i][2];
-    if (energy_flag) {
-      ke = 0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-      e[i] = etot - ke;
+    const double minv = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
+    double work = 0.0;
+    for (int k = 0; k < 3; k++) {
+      const double vold = v[i][k];
+      v[i][k] += dtf * minv * f[i][k];
+      work += 0.5 * (vold + v[i][k]) * fpair[i][k];
     }
+    if (energy_flag) e[i] += dtf * (de[i] - work * minv);
     if (!summation_flag) rho[i] += dtf * drho[i];
   }
 }
@@ -419,7 +452,12 @@ void FixCSPH::choose_dt(bool first)
     const double vel = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     double dt = cfl * h / (c[i] + vel);
     const double a = std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]) / m;
-    if (a > 0.0) dt = std::min(dt, fcfl * std::sqrt(h / a));
+    if (a > 0.0) {
+      dt = std::min(dt, fcfl * std::sqrt(h / a));
+      // velocity change per step below a fraction of c: keeps the kinetic energy gained in
+      // one step from exceeding the internal energy of a cold particle
+      if (c[i] > 0.0) dt = std::min(dt, vcfl * c[i] / a);
+    }
     if (!(dt >= mine.dt)) {    // also catches NaN
       mine.dt = dt;
       mine.tag = (int) atom->tag[i];
@@ -482,5 +520,5 @@ void FixCSPH::unpack_forward_comm(int n, int first, double *buf)
 
 double FixCSPH::memory_usage()
 {
-  return (double) nmax_eval * 5 * sizeof(double);
+  return (double) nmax_eval * 5 * sizeof(double) + (double) nmax_fpair * 3 * sizeof(double);
 }

@@ -40,6 +40,7 @@ class FixCSPH : public Fix {
   void setup(int) override;
   void initial_integrate(int) override;
   void pre_force(int) override;
+  void post_force(int) override;
   void final_integrate() override;
   void end_of_step() override;
   void reset_dt() override {}
@@ -68,11 +69,13 @@ class FixCSPH : public Fix {
 
  private:
   char *id_state;    // internal fix property/atom
-  int irho, ie, ip, ic, idrho, ide, iacc;
-  double cfl, fcfl, dtmax, dtmin, dt_collapse;
+  int irho, ie, ip, ic, idrho, ide, iacc, iepred;
+  double cfl, fcfl, vcfl, dtmax, dtmin, dt_collapse;
   bool adaptive, summation_flag, energy_flag;
   int nmax_eval;
   double *rho_p, *e_p, **vp;
+  int nmax_fpair;
+  double **fpair;    // pair forces of the last evaluation (local atoms)
   std::vector<CSPH::EOS *> eos_type;    // per atom type
   std::vector<double> s_type, pfloor_type;
   std::vector<CSPH::Gas> gas_type_;
