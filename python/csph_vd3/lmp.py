@@ -16,5 +16,6 @@ def lammps(args=None, check=True, screen=False):
         from csph_vd3.check_plugins import check as _check
         _check()
     from lammps import lammps as _lammps
-    base = ["-log", "none", "-nocite"] + ([] if screen else ["-screen", "none"])
-    return _lammps(cmdargs=base + list(args or []))
+    args = list(args or [])
+    base = ([] if "-log" in args else ["-log", "none"]) + ["-nocite"] + ([] if screen else ["-screen", "none"])
+    return _lammps(cmdargs=base + args)

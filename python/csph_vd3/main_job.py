@@ -1,12 +1,14 @@
 """The README's main job: the shock tube of LAMMPS's SPH package (examples/PACKAGES/sph/shock_tube,
-shock3d.lmp, run unmodified from the pinned LAMMPS source), its L1 error against the exact ideal-gas
-Riemann solution computed here, its wall time, and a PNG of the profiles.
+shock3d.lmp, run unmodified from the pinned LAMMPS source) and CSPH on the same initial data
+(csph_vd3.cases 'lammps_tube': same domain, states and time, a 2-D strip since the problem is 1-D),
+each with its L1 errors against the exact ideal-gas Riemann solution computed here and its wall
+time, side by side, and a PNG of the profiles.
 
-    build/venv/bin/python -m csph_vd3.main_job [--out DIR]
+    build/venv/bin/python -m csph_vd3.main_job [--out DIR] [--csph METHOD] [--resolution R] [--no-csph]
 """
 import argparse
 import os
-import time
+import re
 from pathlib import Path
 
 import numpy as np
@@ -21,6 +23,8 @@ T_END = 20.0     # the example runs 400 steps of 0.05
 X0 = 0.5         # the interface lies between the lattice planes x = 0 and x = 1
 WINDOW = (-50.0, 50.0)  # the range of the example's own exact_solution.dat; all waves stay inside
 LEFT, RIGHT = rx.State(1.0, 0.0, 1.0), rx.State(0.25, 0.0, 0.25)
+DEFAULT_CSPH = "csph-o1-acoustic"
+DEFAULT_RESOLUTION = 2
 
 
 def exact(x, t=T_END):
@@ -35,13 +39,12 @@ def run_lammps_sph(workdir: Path, example="shock3d.lmp", screen=True) -> dict:
     workdir through the Python module; return the final state and the wall time of the run."""
     example = Path(lammps_paths()["LAMMPS_SRC"]) / EXAMPLE_DIR / example
     workdir.mkdir(parents=True, exist_ok=True)
-    lmp = lammps(screen=screen)  # before chdir: a relative LAMMPS_PLUGIN_PATH stays valid
+    lmp = lammps(screen=screen, args=["-log", str(workdir / "log.lammps")])  # before chdir: a relative
+    #                                                     LAMMPS_PLUGIN_PATH stays valid
     cwd = os.getcwd()
     os.chdir(workdir)  # the example writes its dumps and log into the current folder
     try:
-        t0 = time.perf_counter()
         lmp.file(str(example))
-        wall = time.perf_counter() - t0
         n = lmp.extract_setting("nlocal")  # serial: every atom is local
         x = lmp.numpy.extract_atom("x")[:n, 0].copy()
         vx = lmp.numpy.extract_atom("v")[:n, 0].copy()
@@ -52,9 +55,25 @@ def run_lammps_sph(workdir: Path, example="shock3d.lmp", screen=True) -> dict:
         lmp.close()
     finally:
         os.chdir(cwd)
+    # the time of the 400-step run loop, as CSPH's is measured (csph_vd3.cases.measure)
+    # (the example switches its log to log.3d / log.2d itself)
+    logs = "".join(f.read_text() for f in workdir.glob("log.*"))
+    wall = max(float(t) for t in re.findall(r"^Loop time of ([0-9.eE+-]+) on", logs, re.M))
     p = (GAMMA - 1.0) * rho * esph / mass  # LAMMPS SPH's esph is the internal energy of the particle
     return {"method": "LAMMPS SPH (sph/rhosum + sph/idealgas, fix sph)", "x": x, "rho": rho, "u": vx,
             "p": p, "volume": mass / rho, "wall": wall, "natoms": n, "steps": int(steps)}
+
+
+def run_strip(method: str, resolution: int, workdir: Path) -> dict:
+    """`method` (a csph_vd3.cases method: CSPH variant or lammps-sph) on the example's initial
+    data as a 2-D strip; resolution = particles per unit length (1 = the example's lattice)."""
+    from csph_vd3.cases import shock_tube
+    m = shock_tube(resolution=resolution, method=method, case="lammps_tube", cwd=workdir)
+    pr = m.profile
+    name = "CSPH " + method[5:] if method.startswith("csph-") else "LAMMPS SPH"
+    return {"method": f"{name}, 2-D strip, {resolution}/unit", "x": pr["x"], "rho": pr["rho"], "u": pr["u"],
+            "p": pr["p"], "volume": pr.get("volume"), "wall": m.wall, "natoms": m.particles,
+            "steps": m.steps, "l1": m.l1}
 
 
 def plot(results, png: Path):
@@ -83,16 +102,33 @@ def plot(results, png: Path):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path, default=BUILD / "main_job", help="output folder (default build/main_job)")
+    ap.add_argument("--csph", default=DEFAULT_CSPH, help=f"CSPH variant (default {DEFAULT_CSPH})")
+    ap.add_argument("--resolution", type=int, default=DEFAULT_RESOLUTION,
+                    help=f"CSPH particles per unit length (default {DEFAULT_RESOLUTION})")
+    ap.add_argument("--no-csph", action="store_true", help="run only LAMMPS SPH's shock3d.lmp")
     args = ap.parse_args(argv)
-    res = run_lammps_sph(args.out / "lammps_sph")
-    err = l1_profile(res["x"], res["rho"], res["u"], res["p"], exact, WINDOW, res["volume"])
+    results = [run_lammps_sph(args.out / "lammps_sph")]
+    results[0]["l1"] = l1_profile(results[0]["x"], results[0]["rho"], results[0]["u"], results[0]["p"],
+                                  exact, WINDOW, results[0]["volume"])
+    if not args.no_csph:
+        # LAMMPS SPH on the very strip CSPH runs on, so that the comparison is like for like
+        results.append(run_strip("lammps-sph", 1, args.out / "lammps_sph_strip"))
+        print(f"\n--- CSPH ({args.csph}, {args.resolution} particles per unit length) ---", flush=True)
+        results.append(run_strip(args.csph, args.resolution, args.out / "csph"))
     png = args.out / "shock_tube.png"
-    plot([res], png)
+    plot(results, png)
     print("\n=== Shock tube against the exact Riemann solution ===")
     print(f"{'method':50s} {'particles':>9s} {'steps':>6s} {'L1(rho)':>9s} {'L1(u)':>9s} {'L1(p)':>9s} {'wall s':>8s}")
-    print(f"{res['method']:50s} {res['natoms']:9d} {res['steps']:6d} {err['rho']:9.4f} {err['u']:9.4f} "
-          f"{err['p']:9.4f} {res['wall']:8.2f}")
-    print(f"L1 = volume-weighted mean |f - f_exact| over the particles with {WINDOW[0]} <= x <= {WINDOW[1]}"
+    for res in results:
+        err = res["l1"]
+        print(f"{res['method']:50s} {res['natoms']:9d} {res['steps']:6d} {err['rho']:9.4f} {err['u']:9.4f} "
+              f"{err['p']:9.4f} {res['wall']:8.2f}")
+    if len(results) == 3:
+        for k, base in ((0, "the shipped shock3d.lmp"), (1, "LAMMPS SPH on the same strip")):
+            print(f"CSPH against {base}: L1(rho) {results[2]['l1']['rho'] / results[k]['l1']['rho']:.2f}x, "
+                  f"wall time {results[2]['wall'] / results[k]['wall']:.3f}x")
+    print(f"wall = time of the run loop; L1 = volume-weighted mean |f - f_exact| of the particles in "
+          f"[{WINDOW[0]}, {WINDOW[1]}]"
           f" at t = {T_END}")
     print(f"figure: {png}")
     return 0
