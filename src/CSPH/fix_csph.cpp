@@ -41,7 +41,7 @@ static const char *const STATE_NAMES[] = {"csph_rho", "csph_e", "csph_p", "csph_
 
 FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), id_state(nullptr), nmax_eval(0), rho_p(nullptr), e_p(nullptr),
-    vp(nullptr), nmax_fpair(0), fpair(nullptr), pair(nullptr), dt_first(0.0)
+    vp(nullptr), nmax_fpair(0), fpair(nullptr), pair(nullptr), dt_first(0.0), dt_pending(false)
 {
   const std::string units = update->unit_style;
   if (units != "si" && units != "cgs" && units != "micro" && units != "nano" && units != "lj")
@@ -315,12 +315,17 @@ void FixCSPH::setup(int vflag)
     for (int i = 0; i < atom->nlocal; i++) rho[i] = rho_p[i];
   }
   if (adaptive) choose_dt(true);
+  dt_pending = adaptive;    // forces of fixes set up after this one are not in f yet
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixCSPH::initial_integrate(int)
 {
+  if (dt_pending) {
+    choose_dt(false);
+    dt_pending = false;
+  }
   const double dt = update->dt;
   const double dtf = 0.5 * dt;
   double **x = atom->x;

@@ -82,6 +82,7 @@ class FixCSPH : public Fix {
   std::string need_gas;
   class PairCSPH *pair;
   double dt_first;
+  bool dt_pending;
 
   void grow_eval();
   void check_state(const double *rho, const double *e, const char *where);
