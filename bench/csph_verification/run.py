@@ -39,8 +39,9 @@ RESOLUTIONS = {
     "vacuum": (50, 100, 200, 400),
 }
 ERROR_KEY = {"sedov": "R", "sedov_53": "R"}  # the quantity on the work-precision plot (default rho)
+# CSPH names: summation density unless -cont (continuity) or -hadapt (continuity + per-particle h)
 DEFAULT_METHODS = ["lammps-sph", "csph-o1-acoustic", "csph-o1-hllc", "csph-o2-acoustic-minmod",
-                   "csph-o2-hllc-vanleer", "csph-o1-acoustic-hadapt", "csph-o2-hllc-vanleer-hadapt"]
+                   "csph-o2-hllc-vanleer", "csph-o1-acoustic-cont", "csph-o2-hllc-vanleer-hadapt"]
 # Noh: gamma = 5/3 but LAMMPS sph/idealgas has gamma = 1.4 fixed; tin: no Mie-Grueneisen EOS
 CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall", "sedov_53"}
 

@@ -4,9 +4,11 @@ dump, and the translation of the dump back to (x, v, rho, p, e).
 
 Names:  "lammps-sph"                       LAMMPS's SPH package (pair sph/rhosum + sph/idealgas,
                                            fix sph; gamma = 1.4 is hard-coded there)
-        "csph-o<1|2>-<solver>[-<limiter>][-hadapt]"  our CSPH (fix csph, pair csph), e.g.
-                                           csph-o1-acoustic, csph-o2-hllc-vanleer; -hadapt: per-
-                                           particle h = 1.6 (m/rho)^(1/d), at most 3 spacings
+        "csph-o<1|2>-<solver>[-<limiter>][-cont|-hadapt]"  our CSPH (fix csph, pair csph), e.g.
+                                           csph-o1-acoustic, csph-o2-hllc-vanleer: summation
+                                           density; -cont: continuity density; -hadapt:
+                                           continuity + per-particle h = 1.6 (m/rho)^(1/d), at
+                                           most 3 spacings
 The smoothing scale is given the same way for all methods: `support` = kernel support radius
 (interaction cut-off) in initial particle spacings, so equal `support` means equal neighbours.
 """
@@ -110,13 +112,15 @@ class CSPH(Method):
     support = 3.2  # h = 1.6 dx (support 2h), the CSPH engineer's recommendation (1.2 dx is too few)
 
     def __init__(self, order=1, solver="acoustic", limiter=None, kernel="wendland/c2",
-                 kernel_radius=2.0, cfl=0.3, density="continuity", hadapt=None, hmax=3.0):
+                 kernel_radius=2.0, cfl=0.3, density="summation", hadapt=None, hmax=3.0):
         self.order, self.solver, self.limiter = order, solver, limiter
         self.kernel, self.kernel_radius, self.cfl, self.density = kernel, kernel_radius, cfl, density
         # per-particle h_i = hadapt (m_i/rho_i)^(1/d), capped at hmax spacings (pair_coeff)
         self.hadapt, self.hmax = hadapt, hmax
+        if hadapt:
+            density = self.density = "continuity"  # per-particle h needs the continuity density
         self.name = f"csph-o{order}-{solver}" + (f"-{limiter}" if limiter else "") + \
-            ("-hadapt" if hadapt else "")
+            ("-hadapt" if hadapt else "-cont" if density == "continuity" else "")
 
     def materials(self, mats):
         out = "".join(f"mass {t} {float(m.mass)!r}\n" for t, m in mats.items())
@@ -165,10 +169,12 @@ def method(name: str) -> Method:
     if name == "lammps-sph":
         return LammpsSPH()
     parts = name.split("-")
-    hadapt = None
+    hadapt, density = None, "summation"
     if parts[-1] == "hadapt":  # per-particle smoothing length, h_i = 1.6 (m_i/rho_i)^(1/d)
-        parts, hadapt = parts[:-1], 1.6
+        parts, hadapt, density = parts[:-1], 1.6, "continuity"
+    elif parts[-1] == "cont":  # CSPH continuity-equation density instead of the kernel sum
+        parts, density = parts[:-1], "continuity"
     if parts[0] == "csph" and len(parts) in (3, 4) and parts[1] in ("o1", "o2"):
-        return CSPH(order=int(parts[1][1]), solver=parts[2],
+        return CSPH(order=int(parts[1][1]), solver=parts[2], density=density,
                     limiter=parts[3] if len(parts) == 4 else None, hadapt=hadapt)
     raise ValueError(f"unknown method {name!r}")

@@ -36,6 +36,12 @@ RIEMANN = {
                                window=(-50.0, 50.0), domain=(-100.0, 150.0)),
 }
 
+# Kernel support for the strips, all methods: a 1-D expansion stretches the x-spacing (Sod: 2.35x
+# in the left star region) while the y-spacing stays, so a support of 3-4 initial spacings
+# covers fewer than 2 stretched spacings there and the error stops falling with resolution
+# (measured, Sod L1(rho) at 200/400 per unit: LAMMPS SPH support 4: 0.0134/0.0129, support 6:
+# 0.0087/0.0048; CSPH o1 support 3.2: 0.034/0.034, support 6: 0.0166/0.0105).
+SUPPORT = 6.0
 STRIP_ROWS = 4  # rows across the periodic width: the state is uniform in y, so more rows only
                 # multiply the particle count (ghost images supply the neighbours)
 
@@ -74,7 +80,7 @@ def geometry(spec: RiemannSpec, resolution: int, support: float):
 
 
 def input_text(spec: RiemannSpec, meth, resolution: int, support=None, dim=2):
-    support = support or meth.support
+    support = support or SUPPORT
     xlo, xhi, dx = geometry(spec, resolution, support)
     w = STRIP_ROWS * dx
     g = spec.gamma
@@ -115,7 +121,7 @@ def run(case: str, method="lammps-sph", resolution=100, support=None, dim=2, npr
     unit length; return the Measurement (L1 of rho, u, p over the window, loop wall time...)."""
     spec = RIEMANN[case]
     meth = get_method(method) if isinstance(method, str) else method
-    support = support or meth.support
+    support = support or SUPPORT
     text, mats = input_text(spec, meth, resolution, support, dim)
     res, folder, pwall = run_input(text, nprocs=nprocs, cwd=cwd)
     wall, steps, natoms, np_, mem = loop_stats(res.stdout)
