@@ -338,7 +338,6 @@ template <int KERNEL, int HVAR> void PairCSPH::gradients()
   const int newton = force->newton_pair;
   const double *rho = hub->rho_eval();
   const double *p = hub->p();
-  const double *c = hub->c();
   double **v = hub->v_eval();
 
   if (nall) memset(&grad[0][0], 0, sizeof(double) * NGRAD * nall);
@@ -347,7 +346,7 @@ template <int KERNEL, int HVAR> void PairCSPH::gradients()
     const int itype = type[i];
     const double voli = (rmass ? rmass[i] : mass[itype]) * rhoinv[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double f0[6] = {rho[i], p[i], c[i], v[i][0], v[i][1], v[i][2]};
+    const double f0[5] = {rho[i], p[i], v[i][0], v[i][1], v[i][2]};
     const int *jlist = list->firstneigh[i];
     double gi[NGRAD] = {0.0};
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
@@ -363,15 +362,20 @@ template <int KERNEL, int HVAR> void PairCSPH::gradients()
       const double gr = gn * Kernel<KERNEL>::g(r * hi) / r;
       const double gw[3] = {gr * dx, gr * dy, gr * dz};
       const double volj = (rmass ? rmass[j] : mass[jtype]) * rhoinv[j];
-      const double df[6] = {rho[j] - f0[0], p[j] - f0[1],    c[j] - f0[2],
-                            v[j][0] - f0[3], v[j][1] - f0[4], v[j][2] - f0[5]};
-      double gij[NGRAD];
-      for (int a = 0; a < 3; a++) {
-        gij[a] = df[0] * gw[a];
-        gij[3 + a] = df[1] * gw[a];
-        gij[6 + a] = df[2] * gw[a];
-        for (int b = 0; b < 3; b++) gij[9 + 3 * a + b] = df[3 + b] * gw[a];
-      }
+      const double drh = rho[j] - f0[0], dp = p[j] - f0[1];
+      const double dvx = v[j][0] - f0[2], dvy = v[j][1] - f0[3], dvz = v[j][2] - f0[4];
+      const double gij[NGRAD] = {drh * gw[0],
+                                 drh * gw[1],
+                                 drh * gw[2],
+                                 dp * gw[0],
+                                 dp * gw[1],
+                                 dp * gw[2],
+                                 dvx * gw[0],
+                                 dvy * gw[1],
+                                 dvz * gw[2],
+                                 0.5 * (dvx * gw[1] + dvy * gw[0]),
+                                 0.5 * (dvx * gw[2] + dvz * gw[0]),
+                                 0.5 * (dvy * gw[2] + dvz * gw[1])};
       for (int k = 0; k < NGRAD; k++) gi[k] += volj * gij[k];
       if (newton || j < nlocal) {
         // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
@@ -455,7 +459,8 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       State L{rhoi, ui, pi, ci}, R{rhoj, uj, p[j], c[j]};
       const double pf = pfloor[itype] > pfloor[jtype] ? pfloor[itype] : pfloor[jtype];
       if constexpr (RECON != FIRST) {
-        // reconstruct rho, u, P, c to the pair midpoint; keep first order if non-physical
+        // reconstruct rho, u, P to the pair midpoint (c stays the particle's); keep first
+        // order if non-physical
         const double hr = 0.5 * r;
         const double *gi = grad[i], *gj = grad[j];
         const double dr = 0.5 * (rhoj - rhoi);
@@ -464,20 +469,19 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
         const double dp = 0.5 * (p[j] - pi);
         const double pl = pi + limit<RECON>(hr * (gi[3] * ex + gi[4] * ey + gi[5] * ez), dp);
         const double pr = p[j] - limit<RECON>(hr * (gj[3] * ex + gj[4] * ey + gj[5] * ez), dp);
-        const double dc = 0.5 * (c[j] - ci);
-        const double cl = ci + limit<RECON>(hr * (gi[6] * ex + gi[7] * ey + gi[8] * ez), dc);
-        const double cr = c[j] - limit<RECON>(hr * (gj[6] * ex + gj[7] * ey + gj[8] * ez), dc);
-        // e.grad(v).e
-        const double si = ex * (gi[9] * ex + gi[10] * ey + gi[11] * ez) +
-            ey * (gi[12] * ex + gi[13] * ey + gi[14] * ez) + ez * (gi[15] * ex + gi[16] * ey + gi[17] * ez);
-        const double sj = ex * (gj[9] * ex + gj[10] * ey + gj[11] * ez) +
-            ey * (gj[12] * ex + gj[13] * ey + gj[14] * ez) + ez * (gj[15] * ex + gj[16] * ey + gj[17] * ez);
+        // e.grad(v).e from the symmetric part
+        const double exx = ex * ex, eyy = ey * ey, ezz = ez * ez;
+        const double exy = 2.0 * ex * ey, exz = 2.0 * ex * ez, eyz = 2.0 * ey * ez;
+        const double si = gi[6] * exx + gi[7] * eyy + gi[8] * ezz + gi[9] * exy + gi[10] * exz +
+            gi[11] * eyz;
+        const double sj = gj[6] * exx + gj[7] * eyy + gj[8] * ezz + gj[9] * exy + gj[10] * exz +
+            gj[11] * eyz;
         const double du = 0.5 * (uj - ui);
         const double ul = ui + limit<RECON>(hr * si, du);
         const double ur = uj - limit<RECON>(hr * sj, du);
-        if (rl > 0.0 && rr > 0.0 && cl >= 0.0 && cr >= 0.0 && pl >= pf && pr >= pf) {
-          L = State{rl, ul, pl, cl};
-          R = State{rr, ur, pr, cr};
+        if (rl > 0.0 && rr > 0.0 && pl >= pf && pr >= pf) {
+          L = State{rl, ul, pl, ci};
+          R = State{rr, ur, pr, c[j]};
         }
       }
 

@@ -60,9 +60,9 @@ class PairCSPH : public Pair {
 
   int comm_mode;
   int nmax_grad;
-  // particle gradients (order 2), one row per atom: [0,3) rho, [3,6) P, [6,9) c,
-  // [9,18) v with grad[i][9 + 3a + b] = dv_b/dx_a
-  static constexpr int NGRAD = 18;
+  // particle gradients (order 2), one row per atom: [0,3) grad rho, [3,6) grad P, [6,12) the
+  // symmetric part of grad v (xx yy zz xy xz yz): only e.grad(v).e enters the reconstruction
+  static constexpr int NGRAD = 12;
   double **grad;
   double *rhoinv;    // 1/rho of local + ghost atoms
   double *hatom;     // per-particle smoothing length (h adaptive)
