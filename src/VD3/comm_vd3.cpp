@@ -32,7 +32,8 @@ static constexpr double SMALL = 1.0e-9;
 /* ---------------------------------------------------------------------- */
 
 CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
-    CommTiled(lmp, oldcomm), nmigrated(0), nlinks(0), cutlinks(-1.0), nswap_vd3(0)
+    CommTiled(lmp, oldcomm), slab(-1), time_cells(0.0), nmigrated(0), nlinks(0), cutlinks(-1.0),
+    nswap_vd3(0)
 {
   prevlayout = oldcomm->layout;
   if (auto *old = dynamic_cast<CommVD3 *>(oldcomm)) prevlayout = old->prevlayout;
@@ -117,7 +118,7 @@ void CommVD3::rebuild()
       double f = genfrac[3 * i + k];
       if (vbox.periodic[k]) f -= std::floor(f);
       else f = std::min(std::max(f, SMALL), 1.0 - SMALL);
-      if (k == 2 && vbox.dimension == 2) f = 0.5;
+      if ((k == 2 && vbox.dimension == 2) || k == slab) f = 0.5;
       genfrac[3 * i + k] = f;
       gen[3 * i + k] = vbox.lo[k] + f * vbox.prd[k];
     }
@@ -364,8 +365,22 @@ void CommVD3::setup()
       error->all(FLERR, "Communication cutoff {} for vd3 exceeds the periodic box length {}", cut,
                  domain->prd[k]);
 
+  // cells change only with the generators, the box or the cutoff
+  bool same = cut == cutlinks;
+  for (int k = 0; k < 3; k++)
+    same = same && linkbox[k] == domain->boxlo[k] && linkbox[3 + k] == domain->boxhi[k];
+  if (same) {
+    domain->set_local_box();
+    return;
+  }
+  const double t0 = platform::walltime();
   rebuild();
   build_links(cut);
+  for (int k = 0; k < 3; k++) {
+    linkbox[k] = domain->boxlo[k];
+    linkbox[3 + k] = domain->boxhi[k];
+  }
+  time_cells += platform::walltime() - t0;
 }
 
 /* ----------------------------------------------------------------------

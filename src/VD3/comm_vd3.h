@@ -61,7 +61,9 @@ class CommVD3 : public CommTiled {
   std::string cell_text() const;    // this rank's cell geometry, one block of text
 
   int prevlayout;     // layout of the comm vd3 replaced (to go back to it)
-  bigint nmigrated;    // atoms this rank sent away in the last exchange
+  int slab;              // generators kept in the mid-plane normal to this axis (-1: none)
+  double time_cells;     // wall time spent building cells and links (cumulative)
+  bigint nmigrated;      // atoms this rank sent away in the last exchange
   int nlinks;          // ghost messages this rank sends per forward comm
 
  private:
@@ -73,6 +75,7 @@ class CommVD3 : public CommTiled {
   std::vector<double> allcells;     // all ranks' cells: g, nplanes, nverts, planes, verts
   std::vector<int> cellstart;
   double cutlinks;                  // ghost cutoff the links were built for
+  double linkbox[6];                // box the links were built for
 
   // ghost zone of one piece of another rank, in my frame: a box and half-spaces n.x <= c
   struct Zone {

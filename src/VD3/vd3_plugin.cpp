@@ -7,9 +7,15 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_vd3_balance.h"
 #include "vd3.h"
 
 using namespace LAMMPS_NS;
+
+static Fix *vd3_balance_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixVD3Balance(lmp, argc, argv);
+}
 
 static Command *vd3_creator(LAMMPS *lmp)
 {
@@ -28,5 +34,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.author = "CSPH & VD3 contributors";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &vd3_creator;
   plugin.handle = handle;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "vd3/balance";
+  plugin.info = "move the vd3 generators with the matter and toward balanced load";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &vd3_balance_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -91,3 +91,44 @@ def assert_same_thermo(a, b, rtol, columns=("Temp", "E_pair", "TotEng", "Press")
         scale = max(1.0, max(abs(r[col]) for r in b))
         worst = max(abs(x[col] - y[col]) for x, y in zip(a, b)) / scale
         assert worst <= rtol, f"{col}: relative difference {worst:.3g} > {rtol}"
+
+SPH_TUBE = """atom_style sph
+boundary s p p
+region box block -40 60 -4 4 -4 4 units box
+create_box 2 box
+lattice sc 1.0
+create_atoms 1 box
+region right block 1 EDGE EDGE EDGE EDGE EDGE units box
+set region right type 2
+mass 1 1
+mass 2 0.25
+set type 1 sph/e 2.5
+set type 2 sph/e 0.625
+set type 1 sph/rho 1.0
+set type 2 sph/rho 0.25
+pair_style hybrid/overlay sph/rhosum 1 sph/idealgas
+pair_coeff * * sph/rhosum 4.0
+pair_coeff * * sph/idealgas 0.75 4.0
+compute ie all sph/e/atom
+compute esph all reduce sum c_ie
+neighbor 0.5 bin
+neigh_modify every 5 delay 0 check yes
+fix integration_fix all sph
+fix 1 all setforce NULL 0.0 0.0
+timestep 0.05
+"""
+
+SPH_THERMO = """thermo_style custom step ke c_esph pe press atoms
+thermo_modify format float %20.15g norm no
+"""
+
+# four generators bunched in one corner of the box (cells far from balanced)
+BUNCHED_4 = "1.0 1.0 1.0\n2.0 1.2 1.1\n1.3 2.1 0.9\n1.1 1.0 2.2\n"
+
+
+def bunched(n, lo=0.5, spread=1.5, seed=1):
+    """n generator lines in [lo, lo+spread]^3 (deterministic)."""
+    import random
+    rng = random.Random(seed)
+    return "".join(f"{lo + spread * rng.random():.6f} {lo + spread * rng.random():.6f} "
+                   f"{lo + spread * rng.random():.6f}\n" for _ in range(n))

@@ -1,0 +1,443 @@
+/* ----------------------------------------------------------------------
+   CSPH & VD3 -- LAMMPS plugins for Godunov SPH and Voronoi dynamic decomposition
+   Copyright (2025) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License version 2 (GPL-2.0).
+------------------------------------------------------------------------- */
+
+#include "fix_vd3_balance.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "comm_vd3.h"
+#include "domain.h"
+#include "error.h"
+#include "input.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "timer.h"
+#include "update.h"
+#include "variable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), measure(COUNT), power(0), scale_distance(0), sigma(0.5), cap(0.25), gain(0.25), ivar(-1),
+    imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0),
+    work_last(0.0), wall_last(0.0), pending(0), cellfp(nullptr)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "fix vd3/balance", error);
+  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (nevery <= 0) error->all(FLERR, 3, "fix vd3/balance interval must be > 0, not {}", nevery);
+
+  int iarg = 4;
+  while (iarg < narg) {
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, fmt::format("fix vd3/balance {}", arg[iarg]), error);
+    if (strcmp(arg[iarg], "sigma") == 0) {
+      sigma = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (sigma < 0.0 || sigma > 1.0)
+        error->all(FLERR, iarg + 1, "fix vd3/balance sigma must be in [0,1], not {}", sigma);
+    } else if (strcmp(arg[iarg], "load") == 0) {
+      if (strcmp(arg[iarg + 1], "count") == 0) measure = COUNT;
+      else if (strcmp(arg[iarg + 1], "pairs") == 0) measure = PAIRS;
+      else if (strcmp(arg[iarg + 1], "time") == 0) measure = TIME;
+      else if (utils::strmatch(arg[iarg + 1], "^v_")) {
+        measure = VARIABLE;
+        varname = arg[iarg + 1] + 2;
+      } else
+        error->all(FLERR, iarg + 1, "Unknown fix vd3/balance load measure {}", arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "cap") == 0) {
+      cap = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (cap <= 0.0 || cap > 0.5)
+        error->all(FLERR, iarg + 1, "fix vd3/balance cap must be in (0,0.5], not {}", cap);
+    } else if (strcmp(arg[iarg], "gain") == 0) {
+      gain = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (gain <= 0.0) error->all(FLERR, iarg + 1, "fix vd3/balance gain must be > 0, not {}", gain);
+    } else if (strcmp(arg[iarg], "scale") == 0) {
+      if (strcmp(arg[iarg + 1], "cutoff") == 0) scale_distance = 0;
+      else if (strcmp(arg[iarg + 1], "distance") == 0) scale_distance = 1;
+      else error->all(FLERR, iarg + 1, "fix vd3/balance scale must be cutoff or distance");
+    } else if (strcmp(arg[iarg], "power") == 0) {
+      power = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "cells") == 0) {
+      cellfile = arg[iarg + 1];
+    } else
+      error->all(FLERR, iarg, "Unknown fix vd3/balance keyword {}", arg[iarg]);
+    iarg += 2;
+  }
+
+  if (!dynamic_cast<CommVD3 *>(comm))
+    error->all(FLERR, "Fix vd3/balance needs the vd3 decomposition: use the vd3 command first");
+
+  box_change = BOX_CHANGE_DOMAIN;    // Verlet then calls comm->setup() at every reneighbor
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 8;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  peratom_flag = 1;
+  size_peratom_cols = 0;
+  peratom_freq = 1;
+  restart_global = 1;
+  vector_atom = nullptr;
+  comref[0] = comref[1] = comref[2] = 0.0;
+  drift[0] = drift[1] = drift[2] = 0.0;
+
+  if (comm->me == 0 && !cellfile.empty()) {
+    cellfp = fopen(cellfile.c_str(), "w");
+    if (!cellfp)
+      error->one(FLERR, "Cannot open fix vd3/balance cells file {}: {}", cellfile,
+                 utils::getsyserror());
+    fmt::print(cellfp, "# vd3 cells: per snapshot 'ITEM: TIMESTEP', then per rank a line 'cell "
+                       "rank gx gy gz weight nverts nfaces', the vertices, and one line per face "
+                       "'neighbour n v1 .. vn'\n");
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixVD3Balance::~FixVD3Balance()
+{
+  if (cellfp) fclose(cellfp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixVD3Balance::setmask()
+{
+  return PRE_EXCHANGE | PRE_NEIGHBOR;
+}
+
+/* ---------------------------------------------------------------------- */
+
+CommVD3 *FixVD3Balance::vd3()
+{
+  auto *c = dynamic_cast<CommVD3 *>(comm);
+  if (!c) error->all(FLERR, "Fix vd3/balance needs the vd3 decomposition (vd3 off was used?)");
+  return c;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixVD3Balance::init()
+{
+  vd3();
+  if (measure == VARIABLE) {
+    ivar = input->variable->find(varname.c_str());
+    if (ivar < 0) error->all(FLERR, "Variable {} for fix vd3/balance does not exist", varname);
+    if (!input->variable->atomstyle(ivar))
+      error->all(FLERR, "Variable {} for fix vd3/balance is not atom-style", varname);
+  }
+  if (measure == PAIRS && neighbor->get_nneigh_half() < 0 && neighbor->get_nneigh_full() < 0 &&
+      neighbor->ago >= 0)
+    error->all(FLERR, "Fix vd3/balance load pairs needs a perpetual pair neighbor list");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixVD3Balance::setup_pre_exchange()
+{
+  next_reneighbor = (update->ntimestep / nevery) * nevery + nevery;
+  work_last = 0.0;
+  wall_last = platform::walltime();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixVD3Balance::setup_pre_neighbor()
+{
+  after_exchange();
+  statistics();
+  if (measure != TIME) {
+    const double mine = local_load();
+    double lmax, lsum;
+    MPI_Allreduce(&mine, &lmax, 1, MPI_DOUBLE, MPI_MAX, world);
+    MPI_Allreduce(&mine, &lsum, 1, MPI_DOUBLE, MPI_SUM, world);
+    imbalance = lsum > 0.0 ? lmax * comm->nprocs / lsum : 1.0;
+  }
+  write_cells();
+}
+
+/* ----------------------------------------------------------------------
+   between exchanges positions are continuous (pbc() comes after pre_exchange),
+   so the mean displacement of my atoms is the motion of my cell's matter
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::pre_exchange()
+{
+  const int nlocal = atom->nlocal;
+  if (nlocal > 0) {
+    double c[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 3; k++) c[k] += atom->x[i][k];
+    for (int k = 0; k < 3; k++) drift[k] += c[k] / nlocal - comref[k];
+  }
+  if (update->ntimestep < next_reneighbor) return;
+  next_reneighbor = update->ntimestep + nevery;
+  rebalance();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixVD3Balance::pre_neighbor()
+{
+  after_exchange();
+  if (pending) {
+    pending = 0;
+    statistics();
+    write_cells();
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixVD3Balance::statistics()
+{
+  {
+    bigint n = vd3()->nmigrated, ntot;
+    MPI_Allreduce(&n, &ntot, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    migrated = ntot;
+    double g = atom->nghost, nl = atom->nlocal;
+    MPI_Allreduce(&g, &ghostmax, 1, MPI_DOUBLE, MPI_MAX, world);
+    MPI_Allreduce(&g, &ghostsum, 1, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(&nl, &nlocalmin, 1, MPI_DOUBLE, MPI_MIN, world);
+    MPI_Allreduce(&nl, &nlocalmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixVD3Balance::after_exchange()
+{
+  const int nlocal = atom->nlocal;
+  comref[0] = comref[1] = comref[2] = 0.0;
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < 3; k++) comref[k] += atom->x[i][k];
+  if (nlocal)
+    for (int k = 0; k < 3; k++) comref[k] /= nlocal;
+
+  if ((int) owner.size() < atom->nmax) owner.resize(atom->nmax);
+  std::fill(owner.begin(), owner.begin() + nlocal, (double) comm->me);
+  vector_atom = owner.data();
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixVD3Balance::local_load()
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  if (measure == COUNT) {
+    double n = 0.0;
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) n += 1.0;
+    return n;
+  }
+  if (measure == PAIRS) {
+    bigint n = neighbor->get_nneigh_half();
+    if (n < 0) n = neighbor->get_nneigh_full();
+    return n < 0 ? nlocal : (double) n;
+  }
+  if (measure == VARIABLE) {
+    std::vector<double> v(std::max(nlocal, 1));
+    input->variable->compute_atom(ivar, igroup, v.data(), 1, 0);
+    double sum = 0.0;
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) sum += v[i];
+    return sum;
+  }
+  // time: useful compute time over elapsed time since the last rebalance (t_w / t_e)
+  const double work = timer->get_wall(Timer::PAIR) + timer->get_wall(Timer::BOND) +
+      timer->get_wall(Timer::KSPACE) + timer->get_wall(Timer::NEIGH) +
+      timer->get_wall(Timer::MODIFY);
+  const double wall = platform::walltime();
+  const double load = (wall > wall_last) ? (work - work_last) / (wall - wall_last) : 1.0;
+  work_last = work;
+  wall_last = wall;
+  return std::max(load, 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   dr_i = (1 - sigma) dr_mc,i + sigma sum_j dg_ij over the Voronoi neighbours j,
+   dg_ij = gain r_c (L_j - L_i) / (L_j + L_i) e_ij: a generator moves toward a heavier
+   neighbour, so the face between them advances into the heavy cell.
+   With power cells the balancing term changes the weights instead of the positions.
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::rebalance()
+{
+  const double t0 = platform::walltime();
+  CommVD3 *c = vd3();
+  const int nprocs = comm->nprocs, me = comm->me;
+
+  const double mine = local_load();
+  std::vector<double> load(nprocs);
+  MPI_Allgather(&mine, 1, MPI_DOUBLE, load.data(), 1, MPI_DOUBLE, world);
+  double lsum = 0.0, lmax = 0.0;
+  for (double l : load) lsum += l, lmax = std::max(lmax, l);
+  imbalance = lsum > 0.0 ? lmax * nprocs / lsum : 1.0;
+
+  const VD3::Cell &cell = c->cell();
+  const VD3::Box &box = c->box();
+  const double rc = neighbor->cutneighmax;
+  double dg[3] = {0.0, 0.0, 0.0}, dw = 0.0;
+  for (const auto &f : cell.faces) {
+    if (f.nbr < 0 || f.nbr == me) continue;
+    double e[3], r = 0.0;
+    for (int k = 0; k < 3; k++) {
+      e[k] = f.img[k] - cell.g[k];
+      r += e[k] * e[k];
+    }
+    r = std::sqrt(r);
+    if (r <= 0.0) continue;
+    const double lsum2 = load[f.nbr] + load[me];
+    const double rel = lsum2 > 0.0 ? (load[f.nbr] - load[me]) / lsum2 : 0.0;
+    // step along the pair: gain (L_j - L_i)/(L_j + L_i) times r_c (or the pair distance),
+    // never more than cap times the pair distance
+    double step = gain * rel * (scale_distance ? r : rc);
+    step = std::max(-cap * r, std::min(cap * r, step));
+    for (int k = 0; k < 3; k++) dg[k] += step * e[k] / r;
+    dw += 2.0 * r * step;
+  }
+
+  double dr[3];
+  for (int k = 0; k < 3; k++) dr[k] = (1.0 - sigma) * drift[k] + (power ? 0.0 : sigma * dg[k]);
+  if (box.dimension == 2) dr[2] = 0.0;
+  if (c->slab >= 0) dr[c->slab] = 0.0;
+  drift[0] = drift[1] = drift[2] = 0.0;
+
+  double mynew[4];
+  for (int k = 0; k < 3; k++) mynew[k] = (cell.g[k] + dr[k] - box.lo[k]) / box.prd[k];
+  double w = c->weights()[me];
+  if (power) {
+    // the face to neighbour j moves by dw / (2 |g_i - g_j|): the same shifts as above
+    w += sigma * dw;
+  }
+  mynew[3] = w;
+  std::vector<double> all(4 * nprocs), frac(3 * nprocs), weights(nprocs);
+  MPI_Allgather(mynew, 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, world);
+  double wmin = 1.0e300;
+  for (int p = 0; p < nprocs; p++) wmin = std::min(wmin, all[4 * p + 3]);
+  for (int p = 0; p < nprocs; p++) {
+    for (int k = 0; k < 3; k++) frac[3 * p + k] = all[4 * p + k];
+    weights[p] = all[4 * p + 3] - wmin;    // only differences matter
+  }
+  c->set_generators(frac, weights);
+
+  pending = 1;
+  nrebalance += 1.0;
+  double dt = platform::walltime() - t0, dtmax;
+  MPI_Allreduce(&dt, &dtmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  cost += dtmax;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixVD3Balance::write_cells()
+{
+  if (cellfile.empty()) return;
+  std::string mine = vd3()->cell_text();
+  int n = mine.size();
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::string all;
+  if (comm->me == 0) {
+    for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+    all.resize(displs[comm->nprocs - 1] + counts[comm->nprocs - 1]);
+  }
+  MPI_Gatherv(mine.data(), n, MPI_CHAR, all.data(), counts.data(), displs.data(), MPI_CHAR, 0,
+              world);
+  if (cellfp) {
+    fmt::print(cellfp, "ITEM: TIMESTEP\n{}\n", update->ntimestep);
+    fputs(all.c_str(), cellfp);
+    fflush(cellfp);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixVD3Balance::compute_scalar()
+{
+  return imbalance;
+}
+
+/* ----------------------------------------------------------------------
+   1 imbalance, 2 atoms migrated at the last rebalance, 3 max and 4 total ghost atoms after it,
+   5 rebalances so far, 6 their wall time (s; fix + cell rebuild, max over ranks),
+   7 fewest and 8 most atoms owned by a rank after the last rebalance
+------------------------------------------------------------------------- */
+
+double FixVD3Balance::compute_vector(int i)
+{
+  switch (i) {
+    case 0:
+      return imbalance;
+    case 1:
+      return migrated;
+    case 2:
+      return ghostmax;
+    case 3:
+      return ghostsum;
+    case 4:
+      return nrebalance;
+    case 6:
+      return nlocalmin;
+    case 7:
+      return nlocalmax;
+    default: {
+      double t = vd3()->time_cells, tmax;
+      MPI_Allreduce(&t, &tmax, 1, MPI_DOUBLE, MPI_MAX, world);
+      return cost + tmax;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   restart: nprocs, then the generators (box fractions) and weights of every rank
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::write_restart(FILE *fp)
+{
+  CommVD3 *c = vd3();
+  const int nprocs = comm->nprocs;
+  std::vector<double> buf;
+  buf.push_back(nprocs);
+  buf.insert(buf.end(), c->generators_frac().begin(), c->generators_frac().end());
+  buf.insert(buf.end(), c->weights().begin(), c->weights().end());
+  if (comm->me == 0) {
+    int size = buf.size() * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(buf.data(), sizeof(double), buf.size(), fp);
+  }
+}
+
+void FixVD3Balance::restart(char *buf)
+{
+  auto *dbuf = (double *) buf;
+  const int n = static_cast<int>(dbuf[0]);
+  if (n != comm->nprocs) {
+    if (comm->me == 0)
+      error->warning(FLERR, "fix vd3/balance: restart has {} generators for {} MPI ranks; "
+                     "keeping the generators of the vd3 command", n, comm->nprocs);
+    return;
+  }
+  std::vector<double> frac(dbuf + 1, dbuf + 1 + 3 * n), w(dbuf + 1 + 3 * n, dbuf + 1 + 4 * n);
+  vd3()->set_generators(frac, w);
+  if (comm->me == 0) utils::logmesg(lmp, "fix vd3/balance: {} generators from restart\n", n);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixVD3Balance::memory_usage()
+{
+  return owner.capacity() * sizeof(double);
+}

@@ -1,0 +1,65 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CSPH & VD3 -- LAMMPS plugins for Godunov SPH and Voronoi dynamic decomposition
+   Copyright (2025) CSPH & VD3 contributors.
+   This software is distributed under the GNU General Public License version 2 (GPL-2.0).
+------------------------------------------------------------------------- */
+
+// fix vd3/balance: every N steps move the Voronoi generators with the matter and toward a
+// balanced load, dr_i = (1 - sigma) dr_mc,i + sigma sum_j dg_ij, between Voronoi neighbours.
+
+#ifndef LMP_FIX_VD3_BALANCE_H
+#define LMP_FIX_VD3_BALANCE_H
+
+#include "fix.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixVD3Balance : public Fix {
+ public:
+  FixVD3Balance(class LAMMPS *, int, char **);
+  ~FixVD3Balance() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_exchange() override;
+  void setup_pre_neighbor() override;
+  void pre_exchange() override;
+  void pre_neighbor() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+
+ private:
+  enum { COUNT, PAIRS, TIME, VARIABLE };
+  int nevery, measure, power, scale_distance;
+  double sigma, cap, gain;
+  std::string varname, cellfile;
+  int ivar;
+
+  class CommVD3 *vd3();
+  double local_load();
+  void rebalance();
+  void after_exchange();
+  void statistics();
+  void write_cells();
+
+  double comref[3];       // mean position of my atoms after the last exchange
+  double drift[3];        // accumulated motion of my cell's centre of mass
+  double imbalance;       // max/mean load at the last measurement
+  double migrated;        // atoms moved by the exchange after the last rebalance
+  double ghostmax, ghostsum, nlocalmin, nlocalmax;
+  double nrebalance, cost;
+  double work_last, wall_last;
+  int pending;
+  FILE *cellfp;
+
+  std::vector<double> owner;    // per-atom owner rank, for dumps
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

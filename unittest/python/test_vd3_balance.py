@@ -1,0 +1,192 @@
+"""fix vd3/balance: balance reached from a bad start; rebalancing never changes the physics."""
+import json
+
+import pytest
+
+from vd3_inputs import (BUNCHED_4, LJ_2D, LJ_MELT, SPH_THERMO, SPH_TUBE, THERMO,
+                        assert_same_thermo, bunched, eam_input, read_tags, tag_dump)
+
+LJ_SOLID = """units lj
+atom_style atomic
+lattice fcc 0.8442
+region box block 0 8 0 8 0 8
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style lj/cut 2.5
+pair_coeff 1 1 1.0 1.0 2.5
+neighbor 0.3 bin
+neigh_modify every 10 delay 0 check no
+fix 1 all nve
+"""
+
+
+def _history(res):
+    return [(int(r["Step"]), r["f_b"]) for r in res.thermo[-1]]
+
+
+def test_static_bunched_start_reaches_balance(run, tmp_path):
+    # material at rest, four generators bunched in a corner: count-balanced within 15 rebalances
+    (tmp_path / "gens.txt").write_text(BUNCHED_4)
+    res = run(LJ_SOLID + "vd3 init file gens.txt\n"
+              "fix b all vd3/balance 10 sigma 1.0 load count\n"
+              "thermo_style custom step pe f_b f_b[2] f_b[3] f_b[5]\nthermo 10\nrun 400\n",
+              nprocs=4, cwd=tmp_path)
+    assert res.ok, res.stdout[-3000:]
+    hist = _history(res)
+    (tmp_path / "imbalance_history.json").write_text(json.dumps(hist))
+    assert hist[0][1] > 1.2                               # a bad start
+    first = next(i for i, (_, imb) in enumerate(hist) if imb <= 1.05)
+    assert first <= 15, hist
+    assert all(imb <= 1.05 for _, imb in hist[-10:]), hist  # and it ends balanced
+    assert res.thermo[-1][-1]["PotEng"] == pytest.approx(res.thermo[-1][0]["PotEng"], abs=1e-12)
+
+
+def test_static_bunched_2d_walls_8ranks(run, tmp_path):
+    # 2-d, fixed walls, material in part of the box, eight generators bunched: <= 1.05
+    deck = """units lj
+atom_style atomic
+dimension 2
+boundary f f p
+lattice sq2 0.8442
+region box block 0 30 0 30 -0.5 0.5
+create_box 1 box
+region mat block 2 28 2 20 -0.5 0.5
+create_atoms 1 region mat
+mass 1 1.0
+pair_style lj/cut 2.5
+pair_coeff 1 1 1.0 1.0 2.5
+neighbor 0.3 bin
+neigh_modify every 10 delay 0 check no
+fix 1 all nve
+fix 2 all enforce2d
+vd3 init file gens.txt
+fix b all vd3/balance 10 sigma 1.0 load count scale distance
+thermo_style custom step pe f_b f_b[7] f_b[8]
+thermo 10
+run 600
+"""
+    gens = "".join(f"{2 + 0.4 * i:.3f} {3 + 0.3 * (i % 3):.3f} 0\n" for i in range(8))
+    (tmp_path / "gens.txt").write_text(gens)
+    res = run(deck, nprocs=8, cwd=tmp_path)
+    assert res.ok, res.stdout[-3000:]
+    hist = _history(res)
+    (tmp_path / "imbalance_history.json").write_text(json.dumps(hist))
+    assert hist[0][1] > 2.0
+    first = next(i for i, (_, imb) in enumerate(hist) if imb <= 1.05)
+    assert first <= 40, hist
+    tail = sorted(imb for _, imb in hist[-20:])
+    assert tail[10] <= 1.05 and tail[-1] <= 1.10, hist    # median and worst of the last 20
+
+
+CASES = {
+    "lj_melt": (LJ_MELT, "vd3 init random 4821",
+                "fix b all vd3/balance 20 sigma 0.5 load count", THERMO, 1e-8),
+    "lj_melt_flow": (LJ_MELT, "vd3 init random 17",
+                     "fix b all vd3/balance 10 sigma 0.0", THERMO, 1e-8),
+    "eam_pairs": (None, "vd3 init random 77",
+                  "fix b all vd3/balance 10 sigma 0.7 load pairs", THERMO, 1e-8),
+    "lj_2d_variable": (LJ_2D, "vd3 init random 5\nvariable w atom 1.0+x/lx",
+                       "fix b all vd3/balance 25 sigma 1.0 load v_w", THERMO, 1e-8),
+}
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_rebalancing_keeps_thermo(run, tmp_path, name):
+    base, install, fix, thermo, rtol = CASES[name]
+    base = base or eam_input()
+    steps = thermo + "thermo 100\nrun 1000\n"
+    ref = run(base + steps, nprocs=4, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:]
+    res = run(base + install + "\n" + fix + "\n" + tag_dump(250) + steps, nprocs=4,
+              cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], rtol,
+                       columns=[c for c in res.thermo[-1][0] if c not in ("Step", "Atoms")])
+    n = int(ref.thermo[-1][0]["Atoms"])
+    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
+        assert snap == list(range(1, n + 1))
+
+
+@pytest.mark.parametrize("nprocs", [4, 8])
+def test_violent_motion_tiny_and_empty_cells(run, tmp_path, nprocs):
+    # the whole melt streams at 40 sigma/tau: 4 sigma per reneighbour interval, more than the
+    # tiny cells of generators bunched in a corner (smaller than the ghost cutoff, some empty).
+    # A uniform stream changes no force, so brick (one rank along x) is the reference.
+    # a liquid slab filling half of the box streams through vacuum: cells empty and refill
+    base = LJ_MELT.replace("create_atoms 1 box", "region half block 0 3 EDGE EDGE EDGE EDGE\n"
+                           "create_atoms 1 region half")
+    base = base.replace("fix 1 all nve", "velocity all set 40.0 3.0 0.0 sum yes\nfix 1 all nve")
+    base = base.replace("units lj", "units lj\nprocessors 1 * *")
+    steps = THERMO + "thermo 100\nrun 1000\n"
+    ref = run(base + steps, nprocs=nprocs, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:]
+    (tmp_path / "vd3").mkdir()
+    (tmp_path / "vd3" / "gens.txt").write_text(bunched(nprocs, lo=0.5, spread=0.4, seed=3))
+    res = run(base + "vd3 init file gens.txt\nfix b all vd3/balance 50 sigma 1.0 gain 0.05\n"
+              + tag_dump(100) + steps.replace("atoms", "atoms f_b[2] f_b[7]"), nprocs=nprocs,
+              cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-8)
+    rows = res.thermo[-1]
+    n = int(rows[0]["Atoms"])
+    if nprocs == 8:
+        assert min(r["f_b[7]"] for r in rows) == 0    # some rank owned no atom
+    assert max(r["f_b[2]"] for r in rows) > 0         # atoms migrated at rebalances
+    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
+        assert snap == list(range(1, n + 1))
+
+
+def test_reverse_comm_compute(run, tmp_path):
+    # compute stress/atom sums per-atom virials of ghosts back to owners (reverse comm)
+    base = eam_input() + "compute s all stress/atom NULL\ncompute ss all reduce sum c_s[1] c_s[2] c_s[6]\n"
+    thermo = THERMO.replace("atoms", "c_ss[1] c_ss[2] c_ss[3] atoms") + "thermo 50\nrun 300\n"
+    ref = run(base + thermo, nprocs=4, cwd=tmp_path / "brick")
+    res = run(base + "vd3 init random 12\nfix b all vd3/balance 20 sigma 0.5\n" + thermo,
+              nprocs=4, cwd=tmp_path / "vd3")
+    assert ref.ok and res.ok, res.stdout[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-8,
+                       columns=["Temp", "E_pair", "Press", "c_ss[1]", "c_ss[2]", "c_ss[3]"])
+
+
+SPH_WATER = """atom_style sph
+boundary p p p
+region box block 0 10 0 10 0 10 units box
+create_box 1 box
+lattice sc 1.0
+create_atoms 1 box
+mass 1 1
+set type 1 sph/rho 1000.0
+set type 1 sph/e 1.0
+velocity all create 0.05 4928 dist gaussian
+pair_style sph/taitwater
+pair_coeff * * 1000.0 1.0 1.0 2.5
+neighbor 0.3 bin
+neigh_modify every 5 delay 0 check no
+fix integration_fix all sph
+compute ie all sph/e/atom
+compute esph all reduce sum c_ie
+timestep 0.01
+thermo_style custom step ke c_esph press atoms
+thermo_modify format float %20.15g norm no
+thermo 50
+"""
+
+
+def test_sph_package_within_brick_layout_spread(run, tmp_path):
+    # LAMMPS's SPH styles are not layout-invariant: brick 4x1x1 and 1x2x2 differ well above
+    # round-off (about 5e-6 relative in KinEng after 50 steps, measured). VD3 must stay
+    # within that spread of brick, lose no atom, and keep the run stable.
+    steps = "run 400\n"
+    a = run("processors 4 1 1\n" + SPH_WATER + steps, nprocs=4, cwd=tmp_path / "b411")
+    b = run("processors 1 2 2\n" + SPH_WATER + steps, nprocs=4, cwd=tmp_path / "b122")
+    v = run(SPH_WATER + "vd3 init random 3\nfix b all vd3/balance 20 sigma 0.5\n"
+            + tag_dump(200) + steps, nprocs=4, cwd=tmp_path / "vd3")
+    assert a.ok and b.ok and v.ok, v.stdout[-2000:]
+    for col in ("KinEng", "c_esph"):
+        spread = max(abs(x[col] - y[col]) for x, y in zip(a.thermo[-1], b.thermo[-1]))
+        diff = max(abs(x[col] - y[col]) for x, y in zip(v.thermo[-1], a.thermo[-1]))
+        assert spread > 0.0
+        assert diff <= 3.0 * spread, (col, diff, spread)
+    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
+        assert snap == list(range(1, 1001))
