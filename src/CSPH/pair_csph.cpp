@@ -95,6 +95,7 @@ void PairCSPH::allocate()
 
 void PairCSPH::settings(int narg, char **arg)
 {
+  walls.clear();
   int iarg = 0;
   while (iarg < narg) {
     const std::string kw = arg[iarg];
@@ -129,6 +130,18 @@ void PairCSPH::settings(int narg, char **arg)
         iarg++;
       } else
         error->all(FLERR, iarg + 1, "Unknown pair csph h option {} (fixed, adaptive)", val);
+    } else if (kw == "wall") {
+      if (iarg + 2 >= narg) utils::missing_cmd_args(FLERR, "pair_style csph wall", error);
+      Wall w;
+      if (val.size() != 3 || (val[0] != 'x' && val[0] != 'y' && val[0] != 'z') ||
+          (val.substr(1) != "lo" && val.substr(1) != "hi"))
+        error->all(FLERR, iarg + 1, "Pair csph wall face must be xlo, xhi, ylo, yhi, zlo or zhi, not {}",
+                   val);
+      w.dim = val[0] - 'x';
+      w.side = val.substr(1) == "lo" ? -1 : 1;
+      w.coord = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      walls.push_back(w);
+      iarg++;
     } else if (kw == "limiter") {
       if (val == "minmod")
         limiter = MINMOD;
@@ -266,6 +279,7 @@ void PairCSPH::compute(int eflag, int vflag)
   }
 
   (this->*select_loop(hub->energy_equation()))();
+  if (!walls.empty()) (this->*select_wall_loop(hub->energy_equation()))();
 
   if (force->newton_pair) {
     comm_mode = COMM_RATES;
@@ -510,6 +524,104 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     f[i][2] += fzi;
     drho[i] += drhoi;
     if (FLAGS & F_ENERGY) de[i] += dei;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   mirror interactions with rigid walls. For a pair (i, j) near a wall, the image j' of j
+   (normal velocity reversed) acts on i and the image i' acts on j; |x_i - x_j'| = |x_j - x_i'|
+   and both problems are mirror images, so the energy they give i and j cancels (a rigid wall
+   does no work) and only the normal momentum goes to the wall. The half list holds each pair
+   once; j = i gives the self image.
+------------------------------------------------------------------------- */
+
+PairCSPH::WallLoop PairCSPH::select_wall_loop(bool energy) const
+{
+#define CSPH_WE(S, K) (energy ? &PairCSPH::wall_terms<S, K, F_ENERGY> : &PairCSPH::wall_terms<S, K, 0>)
+#define CSPH_WK(S)                                                     \
+  (kernel == WENDLAND_C2 ? CSPH_WE(S, WENDLAND_C2)                     \
+                         : (kernel == WENDLAND_C4 ? CSPH_WE(S, WENDLAND_C4) : CSPH_WE(S, CUBIC)))
+  if (solver == ACOUSTIC) return CSPH_WK(ACOUSTIC);
+  if (solver == IMPEDANCE) return CSPH_WK(IMPEDANCE);
+  if (solver == HLLC) return CSPH_WK(HLLC);
+  return CSPH_WK(EXACT);
+#undef CSPH_WK
+#undef CSPH_WE
+}
+
+template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int newton = force->newton_pair;
+  const double *rho = hub->rho_eval();
+  const double *p = hub->p();
+  const double *c = hub->c();
+  double **v = hub->v_eval();
+  double *drho = hub->drho();
+  double *de = hub->de();
+  const double *s_type = hub->shock_s().data();
+  const double *pfloor = hub->p_floor().data();
+  const Gas *gas = hub->gas_type().data();
+  const bool hvar = eta > 0.0;
+
+  // one mirror problem: particle a (gets the terms) and the image of b
+  auto image = [&](int a, int b, const Wall &w) {
+    const int ta = type[a], tb = type[b];
+    double xb[3] = {x[b][0], x[b][1], x[b][2]};
+    double vb[3] = {v[b][0], v[b][1], v[b][2]};
+    xb[w.dim] = 2.0 * w.coord - xb[w.dim];
+    vb[w.dim] = -vb[w.dim];
+    const double dx = xb[0] - x[a][0], dy = xb[1] - x[a][1], dz = xb[2] - x[a][2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    if (rsq >= cutsq[ta][tb] || rsq == 0.0) return;
+    double hi, gn;
+    if (hvar) {
+      if (!pair_kernel<1>(a, b, ta, tb, rsq, hi, gn)) return;
+    } else {
+      pair_kernel<0>(a, b, ta, tb, rsq, hi, gn);
+    }
+    const double r = std::sqrt(rsq);
+    const double ex = dx / r, ey = dy / r, ez = dz / r;
+    const double G = gn * Kernel<KERNEL>::g(r * hi);
+    const double ua = v[a][0] * ex + v[a][1] * ey + v[a][2] * ez;
+    const double ub = vb[0] * ex + vb[1] * ey + vb[2] * ez;
+    const State L{rho[a], ua, p[a], c[a]}, R{rho[b], ub, p[b], c[b]};
+    double ps, us;
+    Riemann<SOLVER>::solve(L, R, s_type[ta], s_type[tb], gas[ta], gas[tb], ps, us);
+    const double pf = pfloor[ta] > pfloor[tb] ? pfloor[ta] : pfloor[tb];
+    if (ps < pf) ps = pf;
+    const double ma = rmass ? rmass[a] : mass[ta];
+    const double mb = rmass ? rmass[b] : mass[tb];
+    const double w2 = 2.0 * G * rhoinv[a] * rhoinv[b];
+    const double fp = w2 * ma * mb * ps;
+    f[a][0] -= fp * ex;
+    f[a][1] -= fp * ey;
+    f[a][2] -= fp * ez;
+    drho[a] += w2 * rho[a] * rho[a] * mb * (ua - us);
+    if (FLAGS & F_ENERGY) de[a] -= w2 * mb * ps * us;
+  };
+
+  for (const auto &w : walls) {
+    const double reach = cutforce;    // image distance >= d_i + d_j
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const double di = -w.side * (x[i][w.dim] - w.coord);    // > 0 on the fluid side
+      if (di >= reach) continue;
+      image(i, i, w);
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dj = -w.side * (x[j][w.dim] - w.coord);
+        if (di + dj >= reach) continue;
+        image(i, j, w);
+        if (newton || j < nlocal) image(j, i, w);
+      }
+    }
   }
 }
 

@@ -17,6 +17,7 @@ PairStyle(csph,PairCSPH);
 #include "pair.h"
 
 #include <cmath>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -71,6 +72,18 @@ class PairCSPH : public Pair {
   int dimension;
 
   void allocate();
+
+  // rigid planar walls: each particle near a wall also interacts with the mirror images of
+  // itself and of its neighbours (first order, the run's solver)
+  struct Wall {
+    int dim;         // 0, 1, 2
+    int side;        // -1 lo (fluid above coord), +1 hi (fluid below)
+    double coord;
+  };
+  std::vector<Wall> walls;
+  template <int SOLVER, int KERNEL, int FLAGS> void wall_terms();
+  using WallLoop = void (PairCSPH::*)();
+  WallLoop select_wall_loop(bool energy) const;
   void grow_grad();
   // FLAGS: bit 0 = energy equation, bit 1 = per-particle smoothing length
   enum { F_ENERGY = 1, F_HVAR = 2 };

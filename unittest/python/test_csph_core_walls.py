@@ -8,6 +8,7 @@ a free surface that bounces off the wall (|vx| <= ~0.35 ~ 0.3 c). The force wall
 0.30 -> 0.54 by t = 1), drive |vx| > c, and a stiff wall/harmonic or wall/lj93 ends in a
 non-physical state: they are not suitable for CSPH fluids."""
 import numpy as np
+import pytest
 
 WALL_GAS = """
 units lj
@@ -63,3 +64,48 @@ def test_wall_harmonic_is_not_energy_consistent(run):
     rows = res.thermo[-1] if res.thermo else []
     grew = rows and (rows[-1]["c_tot[7]"] > 1.2 * rows[0]["c_tot[7]"])
     assert (not res.ok) or grew
+
+
+def test_csph_mirror_wall_gas_at_rest(run):
+    """pair_style csph wall: a resting gas next to rigid mirror walls stays at rest to round-off
+    (wall/reflect alone lets the wall layer bounce at ~0.3 c)."""
+    text = WALL_GAS.format(wall="fix w all wall/reflect xlo EDGE xhi EDGE").replace(
+        "pair_style csph solver hllc order 1 h adaptive 1.6",
+        "pair_style csph solver hllc order 1 h adaptive 1.6 wall xlo 0.0 wall xhi 1.0")
+    res = run(text)
+    assert res.ok, res.stdout[-2000:]
+    rows = res.thermo[-1]
+    vmax = max(max(abs(r["c_vmin"]), abs(r["c_vmax"])) for r in rows)
+    assert vmax < 1e-12, vmax
+    e = np.array([r["c_tot[7]"] for r in rows])
+    assert np.max(np.abs(e - e[0])) < 1e-13 * e[0]
+
+
+def test_csph_mirror_wall_reflected_shock(run, tmp_path):
+    """Gas (1, -1, 1) hitting a rigid wall at x = 0: the reflected shock leaves u = 0, runs at
+    the exact speed S = rho0 |u0|/(rho* - rho0) = 0.928, and the wall region is at the two-shock
+    pressure p* = 2.93 within 8 %; total energy exact (the wall does no work). Measured at
+    dx = 0.01 and 0.005 alike: p = 2.75 (-6 %), shock at 0.185: the SPH gradient sum on the
+    anisotropically compressed lattice (x spacing / 2, y unchanged) is ~6 % short of 1, so the
+    momentum flux P * sum is right while P itself is low."""
+    from csph_vd3.riemann_exact import State, star_state
+    p_star, u_star = star_state(State(1.0, 1.0, 1.0), State(1.0, -1.0, 1.0), 1.4)[:2]
+    text = WALL_GAS.format(wall="fix w all wall/reflect xlo EDGE").replace(
+        "pair_style csph solver hllc order 1 h adaptive 1.6",
+        "pair_style csph solver exact order 2 limiter minmod h adaptive 1.6 wall xlo 0.0").replace(
+        "boundary f p p", "boundary fs p p").replace(
+        "fix eos all csph/eos 1 ideal/gas 1.4", "fix eos all csph/eos 1 ideal/gas 1.4\nvelocity all set -1.0 0 0 units box").replace(
+        "v_t >= 1.0", "v_t >= 0.2").replace("variable dx equal 0.02", "variable dx equal 0.01").replace(
+        "run 100000", "run 100000\nrun 0 post no\nwrite_dump all custom wall.txt x vx d_csph_p modify sort id")
+    res = run(text, cwd=tmp_path)
+    assert res.ok, res.stdout[-2000:]
+    e = np.array([r["c_tot[7]"] for r in res.thermo[0]])
+    assert np.max(np.abs(e - e[0])) < 1e-12 * e[0]
+    d = np.loadtxt(tmp_path / "wall.txt", skiprows=9)
+    near = (d[:, 0] > 0.02) & (d[:, 0] < 0.15)     # behind the reflected shock
+    assert abs(np.mean(d[near, 1])) < 0.01
+    assert np.mean(d[near, 2]) == pytest.approx(p_star, rel=0.08)
+    moving = d[d[:, 1] < -0.5, 0]                   # upstream gas, u = -1
+    shock = moving.min()
+    t = res.thermo[-1][-1]["Time"]
+    assert shock == pytest.approx(0.928 * t, abs=0.02)

@@ -46,6 +46,8 @@ def test_good_input_runs(run):
     ("csph order 2 limiter superbee", "Unknown pair csph limiter superbee"),
     ("csph order 3", "order must be 1 or 2"),
     ("csph smoothing 2", "Unknown pair_style csph keyword smoothing"),
+    ("csph wall xmid 0.0", "wall face must be xlo, xhi, ylo, yhi, zlo or zhi, not xmid"),
+    ("csph h sometimes", "Unknown pair csph h option sometimes"),
 ])
 def test_bad_pair_keyword(run, style, needle):
     out = fails(run, inp(pair=f"pair_style {style}\npair_coeff * * 0.15\n"), needle)
