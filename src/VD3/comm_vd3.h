@@ -58,7 +58,8 @@ class CommVD3 : public CommTiled {
   void migrate();               // send every owned atom to its owner now (any distance)
   int owner(const double *x) const;
 
-  std::string cell_text() const;    // this rank's cell geometry, one block of text
+  std::string cell_text() const;
+  void check_styles();    // refuse styles that need brick comm or read the RCB split    // this rank's cell geometry, one block of text
 
   int prevlayout;     // layout of the comm vd3 replaced (to go back to it)
   int slab;              // generators kept in the mid-plane normal to this axis (-1: none)
@@ -107,7 +108,6 @@ class CommVD3 : public CommTiled {
 
   void set_vbox();
   void build_links(double);
-  void check_styles();
 };
 
 }    // namespace LAMMPS_NS

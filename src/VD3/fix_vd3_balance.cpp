@@ -97,9 +97,9 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
     if (!cellfp)
       error->one(FLERR, "Cannot open fix vd3/balance cells file {}: {}", cellfile,
                  utils::getsyserror());
-    fmt::print(cellfp, "# vd3 cells: per snapshot 'ITEM: TIMESTEP', then per rank a line 'cell "
-                       "rank gx gy gz weight nverts nfaces', the vertices, and one line per face "
-                       "'neighbour n v1 .. vn'\n");
+    fmt::print(cellfp, "# vd3 cells: each snapshot is an ITEM line and the timestep, then per "
+                       "rank a line 'cell rank gx gy gz weight nverts nfaces', the vertices, and "
+                       "one line per face 'neighbour n v1 .. vn' (vertex indices from 0)\n");
   }
 }
 

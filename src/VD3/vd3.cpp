@@ -132,6 +132,7 @@ void VD3Command::command(int narg, char **arg)
     comm = vd3;
     delete oldcomm;
   } else weights = vd3->weights();
+  vd3->check_styles();
   vd3->slab = slab;
   vd3->set_generators(frac, weights);
   vd3->migrate();

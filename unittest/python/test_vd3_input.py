@@ -1,0 +1,140 @@
+"""VD3: bad input gives clear errors; restart, slab, box deformation."""
+import pytest
+
+from vd3_inputs import LJ_MELT, THERMO, assert_same_thermo, read_tags, tag_dump
+
+BOX_ONLY = LJ_MELT.split("create_atoms")[0]
+
+
+def _error(res):
+    return "\n".join(l for l in (res.stdout + res.stderr).splitlines() if "ERROR" in l)
+
+
+@pytest.mark.parametrize("deck, message", [
+    (LJ_MELT + "vd3\nfix b all vd3/balance 10 sigma 1.5\n", "sigma must be in [0,1], not 1.5"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance 10 sigma -0.1\n", "sigma must be in [0,1], not -0.1"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance 0\n", "interval must be > 0, not 0"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance -5\n", "interval must be > 0, not -5"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance 10 load bogus\n",
+     "Unknown fix vd3/balance load measure bogus"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance 10 load v_nothere\nrun 0\n",
+     "Variable nothere for fix vd3/balance does not exist"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance 10 cap 0.9\n", "cap must be in (0,0.5]"),
+    (LJ_MELT + "fix b all vd3/balance 10\n", "needs the vd3 decomposition"),
+    ("units lj\nvd3\n", "The vd3 command comes before the simulation box"),
+    (BOX_ONLY + "vd3\n", "The vd3 command needs atoms"),
+    (LJ_MELT + "vd3 init lattice 3 1 1\n", "does not match 2 MPI ranks"),
+    (LJ_MELT + "vd3 init bogus\n", "Unknown vd3 init style bogus"),
+    (LJ_MELT + "vd3 frobnicate\n", "Unknown vd3 keyword frobnicate"),
+    (LJ_MELT + "vd3 off\n", "the vd3 decomposition is not installed"),
+    (LJ_MELT + "vd3\nfix bal all balance 100 1.1 shift x 10 1.1\nrun 0\n",
+     "Fix balance cannot be used with vd3"),
+    (LJ_MELT.replace("region box block 0 6 0 6 0 6", "region box prism 0 6 0 6 0 6 1 0 0")
+     + "vd3\n", "does not support triclinic"),
+])
+def test_bad_input(run, tmp_path, deck, message):
+    res = run(deck, nprocs=2, cwd=tmp_path)
+    assert not res.ok
+    assert message in _error(res), _error(res) or res.stdout[-1500:]
+
+
+def test_kspace_pppm_refused(run, tmp_path):
+    deck = """units real
+atom_style charge
+lattice sc 4.0
+region box block 0 4 0 4 0 4
+create_box 2 box
+create_atoms 1 box
+mass * 1.0
+set type 1 charge 0.0
+pair_style lj/cut/coul/long 6.0
+pair_coeff * * 0.1 3.0
+kspace_style pppm 1.0e-4
+kspace_modify gewald 0.3
+vd3
+"""
+    res = run(deck, nprocs=2, cwd=tmp_path)
+    assert not res.ok
+    assert "Kspace style pppm needs a brick or RCB decomposition, not vd3" in _error(res)
+
+
+@pytest.mark.parametrize("content, message", [
+    ("1 1 1\n2 2 2\n3 3 3\n", "has 3 points for 4 MPI ranks"),
+    ("1 1 1\n2 2 2\n3 3 3\n4 4 4\n5 5 5\n", "has 5 points for 4 MPI ranks"),
+    ("1 1 1\n2 2 2\n30 3 3\n4 4 4\n", "point 3 lies outside the box"),
+    ("1 1 1\n1 1 1\n3 3 3\n4 4 4\n", "generators of ranks 0 and 1 coincide"),
+])
+def test_bad_generator_file(run, tmp_path, content, message):
+    (tmp_path / "g.txt").write_text(content)
+    res = run(LJ_MELT + "vd3 init file g.txt\n", nprocs=4, cwd=tmp_path)
+    assert not res.ok
+    assert message in _error(res), _error(res)
+
+
+def _generators(path):
+    """Generator lines of the last snapshot of a cells file: {rank: (x, y, z)}."""
+    snaps = path.read_text().split("ITEM: TIMESTEP")[1:]
+    out = {}
+    for line in snaps[-1].splitlines():
+        if line.startswith("cell "):
+            w = line.split()
+            out[int(w[1])] = tuple(float(v) for v in w[2:5])
+    return out
+
+
+def _first_generators(path):
+    snaps = path.read_text().split("ITEM: TIMESTEP")[1:]
+    return {int(l.split()[1]): tuple(float(v) for v in l.split()[2:5])
+            for l in snaps[0].splitlines() if l.startswith("cell ")}
+
+
+def test_restart_keeps_decomposition(run, tmp_path):
+    fix = "fix b all vd3/balance 20 sigma 0.5 cells cells.txt\n"
+    out = THERMO + "thermo 50\n"
+    full = run(LJ_MELT + "vd3 init random 8\n" + fix + out + "run 300\n", nprocs=4,
+               cwd=tmp_path / "full")
+    first = run(LJ_MELT + "vd3 init random 8\n" + fix + out + "run 200\nwrite_restart r.bin\n",
+                nprocs=4, cwd=tmp_path / "a")
+    assert full.ok and first.ok, first.stdout[-2000:]
+    rest = ("read_restart ../a/r.bin\nneighbor 0.3 bin\nneigh_modify every 10 delay 0 check no\n"
+            "vd3 init random 99\nfix 1 all nve\n" + fix + out + "run 100\n")
+    second = run(rest, nprocs=4, cwd=tmp_path / "b")
+    assert second.ok, second.stdout[-2000:]
+    assert "fix vd3/balance: 4 generators from restart" in second.stdout
+    g_end, g_start = _generators(tmp_path / "a" / "cells.txt"), _first_generators(
+        tmp_path / "b" / "cells.txt")
+    for p in range(4):
+        assert g_start[p] == pytest.approx(g_end[p], abs=1e-8)
+    assert_same_thermo(second.thermo[-1], full.thermo[-1][4:], 1e-8)
+
+    # another rank count: the stored generators do not fit, the vd3 seeds are kept
+    other = run(rest, nprocs=2, cwd=tmp_path / "c")
+    assert other.ok, other.stdout[-2000:]
+    assert "restart has 4 generators for 2 MPI ranks" in other.stdout
+    assert other.thermo[-1][-1]["Atoms"] == 864
+
+
+def test_quasi_2d_slab(run, tmp_path):
+    base = LJ_MELT.replace("region box block 0 6 0 6 0 6", "region box block 0 8 0 8 0 2")
+    steps = THERMO + "thermo 100\nrun 500\n"
+    ref = run(base + steps, nprocs=4, cwd=tmp_path / "brick")
+    res = run(base + "vd3 init random 21 slab z\nfix b all vd3/balance 25 sigma 0.5 cells c.txt\n"
+              + steps, nprocs=4, cwd=tmp_path / "vd3")
+    assert ref.ok and res.ok, res.stdout[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-8)
+    zmid = 0.5 * 2 * 1.6795962
+    for g in _generators(tmp_path / "vd3" / "c.txt").values():
+        assert g[2] == pytest.approx(zmid, abs=1e-6)    # generators stay in the mid-plane
+
+
+def test_box_deformation(run, tmp_path):
+    base = LJ_MELT.replace("fix 1 all nve", "fix 1 all nve\nfix d all deform 1 x scale 1.1 "
+                           "y scale 0.95 remap x")
+    steps = THERMO + "thermo 100\nrun 500\n"
+    ref = run(base + steps, nprocs=4, cwd=tmp_path / "brick")
+    res = run(base + "vd3 init random 2\nfix b all vd3/balance 20 sigma 0.5\n" + tag_dump(250)
+              + steps, nprocs=4, cwd=tmp_path / "vd3")
+    assert ref.ok and res.ok, res.stdout[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-8)
+    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
+        assert snap == list(range(1, 865))
