@@ -691,6 +691,14 @@ void PairCSPH::write_restart_settings(FILE *fp)
   fwrite(&solver, sizeof(int), 1, fp);
   fwrite(&order, sizeof(int), 1, fp);
   fwrite(&limiter, sizeof(int), 1, fp);
+  fwrite(&eta, sizeof(double), 1, fp);
+  int nw = walls.size();
+  fwrite(&nw, sizeof(int), 1, fp);
+  for (const auto &w : walls) {
+    fwrite(&w.dim, sizeof(int), 1, fp);
+    fwrite(&w.side, sizeof(int), 1, fp);
+    fwrite(&w.coord, sizeof(double), 1, fp);
+  }
 }
 
 void PairCSPH::read_restart_settings(FILE *fp)
@@ -705,6 +713,24 @@ void PairCSPH::read_restart_settings(FILE *fp)
   MPI_Bcast(&solver, 1, MPI_INT, 0, world);
   MPI_Bcast(&order, 1, MPI_INT, 0, world);
   MPI_Bcast(&limiter, 1, MPI_INT, 0, world);
+  int nw = 0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &eta, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &nw, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&eta, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&nw, 1, MPI_INT, 0, world);
+  walls.resize(nw);
+  for (auto &w : walls) {
+    if (comm->me == 0) {
+      utils::sfread(FLERR, &w.dim, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &w.side, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &w.coord, sizeof(double), 1, fp, nullptr, error);
+    }
+    MPI_Bcast(&w.dim, 1, MPI_INT, 0, world);
+    MPI_Bcast(&w.side, 1, MPI_INT, 0, world);
+    MPI_Bcast(&w.coord, 1, MPI_DOUBLE, 0, world);
+  }
 }
 
 void PairCSPH::write_restart(FILE *fp)

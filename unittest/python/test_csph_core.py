@@ -132,8 +132,12 @@ def test_mpi_ranks_equal(run, nprocs, tmp_path):
     close(cols(one), cols(many))
 
 
-def test_restart_continues_exactly(run, tmp_path):
-    first = periodic_gas(steps=100, extra="") + "write_restart csph.restart\nrun 100\n"
+@pytest.mark.parametrize("pair", ["solver acoustic order 1",
+                                  "solver hllc order 2 h adaptive 1.3"])
+def test_restart_continues_exactly(run, tmp_path, pair):
+    """write_restart / read_restart: the pair settings (h adaptive, walls) and the per-atom
+    state come back; the continued run equals the uninterrupted one."""
+    first = periodic_gas(steps=100, pair=pair) + "write_restart csph.restart\nrun 100\n"
     a = run(first, cwd=tmp_path)
     assert_ok(a)
     again = """

@@ -109,3 +109,35 @@ def test_csph_mirror_wall_reflected_shock(run, tmp_path):
     shock = moving.min()
     t = res.thermo[-1][-1]["Time"]
     assert shock == pytest.approx(0.928 * t, abs=0.02)
+
+
+def test_csph_mirror_wall_survives_restart(run, tmp_path):
+    """The walls (and h adaptive) are in the restart file: no pair_style after read_restart."""
+    text = WALL_GAS.format(wall="fix w all wall/reflect xlo EDGE xhi EDGE").replace(
+        "pair_style csph solver hllc order 1 h adaptive 1.6",
+        "pair_style csph solver hllc order 1 h adaptive 1.6 wall xlo 0.0 wall xhi 1.0").replace(
+        "v_t >= 1.0", "v_t >= 0.1") + "write_restart w.restart\n"
+    res = run(text, cwd=tmp_path)
+    assert res.ok, res.stdout[-2000:]
+    again = """
+units lj
+dimension 2
+read_restart w.restart
+fix hub all csph
+fix eos all csph/eos 1 ideal/gas 1.4
+neighbor 0.006 bin
+neigh_modify every 1 delay 0 check yes
+fix w all wall/reflect xlo EDGE xhi EDGE
+compute v all property/atom vx
+compute vmax all reduce max c_v
+compute vmin all reduce min c_v
+thermo_style custom step time c_vmin c_vmax
+thermo_modify format float %.15g
+thermo 20
+run 100
+"""
+    res = run(again, cwd=tmp_path, log="log.again")
+    assert res.ok, res.stdout[-2000:]
+    assert "wall" not in again.split("read_restart")[1].split("fix w")[0]
+    vmax = max(max(abs(r["c_vmin"]), abs(r["c_vmax"])) for r in res.thermo[-1])
+    assert vmax < 1e-12, vmax
