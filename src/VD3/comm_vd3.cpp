@@ -178,7 +178,37 @@ void CommVD3::rebuild()
 
 int CommVD3::owner(const double *x) const
 {
-  return VD3::nearest(vbox, nprocs, gen.data(), wgt.data(), x);
+  const int k = VD3::nearest(vbox, nprocs, gen.data(), wgt.data(), x);
+  if (inpieces(k, x)) return k;
+
+  // x sits on a face between k and another cell (up to round-off), on the side of the box
+  // where k has no piece: give it to a tied generator that has a piece here
+  const double dk = VD3::powdist(vbox, x, gen.data() + 3 * k, wgt[k]);
+  double scale = 0.0;
+  for (int d = 0; d < 3; d++) scale = std::max(scale, vbox.prd[d] * vbox.prd[d]);
+  int best = k;
+  double dbest = 1.0e300;
+  for (int p = 0; p < nprocs; p++) {
+    if (p == k || !inpieces(p, x)) continue;
+    const double dp = VD3::powdist(vbox, x, gen.data() + 3 * p, wgt[p]);
+    if (dp - dk <= 1.0e-9 * scale && dp < dbest) {
+      dbest = dp;
+      best = p;
+    }
+  }
+  return best;
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool CommVD3::inpieces(int p, const double *x) const
+{
+  const double *pc = allpieces.data() + VD3::PIECE * piecestart[p];
+  for (int t = 0; t < npieces[p]; t++, pc += VD3::PIECE)
+    if (x[0] >= pc[0] && x[0] <= pc[3] && x[1] >= pc[1] && x[1] <= pc[4] && x[2] >= pc[2] &&
+        x[2] <= pc[5])
+      return true;
+  return false;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -57,6 +57,7 @@ class CommVD3 : public CommTiled {
   void rebuild();               // cells, sub-box, from the current generators and box
   void migrate();               // send every owned atom to its owner now (any distance)
   int owner(const double *x) const;
+  bool inpieces(int, const double *) const;
 
   std::string cell_text() const;
   void check_styles();    // refuse styles that need brick comm or read the RCB split    // this rank's cell geometry, one block of text

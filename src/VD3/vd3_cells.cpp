@@ -143,15 +143,16 @@ void VD3::cell_pieces(const Box &b, const Cell &cell, double pad, std::vector<do
         double p[6];
         bool ok = true;
         for (int k = 0; k < 3 && ok; k++) {
-          // grown by a round-off margin: an atom on a cell face that is also a periodic box
-          // face may be stored on either side of the box, so its owner keeps a sliver there
+          // grown by a round-off margin; a piece that exists only through that margin (a cell
+          // face on a periodic box face) is dropped: CommVD3::owner() gives atoms stored on
+          // such a face to the cell on their side
           const double tol = 1.0e-10 * b.prd[k];
           double lo = cell.bbox[k] + t[k] * b.prd[k] - tol;
           double hi = cell.bbox[3 + k] + t[k] * b.prd[k] + tol;
           if (b.periodic[k]) {
             lo = std::max(lo, b.lo[k]);
             hi = std::min(hi, b.hi[k]);
-            if (hi <= lo) ok = false;
+            if (hi - lo <= 3.0 * tol) ok = false;
           } else {
             // a wall side of the cell: atoms may sit on or slightly beyond it
             if (lo <= b.lo[k] + 2.0 * tol) lo -= pad;
