@@ -17,18 +17,18 @@ def sod100(tmp_path_factory):
 
 def test_lammps_sph_sod_error_within_measured(sod100):
     """Convergence table of LAMMPS SPH on this set-up (bench/csph_verification/results/README.md,
-    support 4 spacings, alpha 0.75, Courant 0.3): L1(rho) = 0.0206 / 0.0146 / 0.0134 / 0.0129 at
-    50 / 100 / 200 / 400 particles per unit length (it saturates: LAMMPS SPH sums density with
-    a quartic kernel but takes forces from the Lucy kernel, and its rarefaction keeps an O(1)
-    kink).  At 100 we accept up to 0.017 (measured 0.0146 plus 15 %), still well below the
-    coarser level's 0.0206, so losing a level of accuracy fails the test; and at least 0.010,
-    since a much smaller error would mean that the exact solution or the measurement changed,
-    not LAMMPS.  (Courant 0.1 gives 0.0147: the step size is not what limits the error.)"""
+    support 6 spacings, alpha 0.75, Courant 0.3): L1(rho) = 0.0315 / 0.0165 / 0.0087 / 0.0048 at
+    50 / 100 / 200 / 400 particles per unit length (first order).  At 100 we accept up to 0.019
+    (measured 0.01653 plus 15 %), well below the coarser level's 0.0315, so losing a level of
+    accuracy fails the test; and at least 0.012, since an error near the finer level's 0.0087
+    would mean that the exact solution or the measurement changed, not LAMMPS.  (With the
+    example's support of 4 spacings the error stalls at 0.013: the 1-D expansion stretches the
+    x-spacing 2.35x; see python/csph_vd3/cases/riemann.py SUPPORT.)"""
     m = sod100
     assert m.particles % 4 == 0 and m.particles > 400  # 4 rows, window plus padding
     assert abs(m.t_final - 0.2) < 1e-12
-    assert 0.010 < m.l1["rho"] < 0.017, m.l1
-    assert m.l1["u"] < 0.036 and m.l1["p"] < 0.018, m.l1  # measured 0.0308, 0.0148 (+15 %)
+    assert 0.012 < m.l1["rho"] < 0.019, m.l1
+    assert m.l1["u"] < 0.046 and m.l1["p"] < 0.0194, m.l1  # measured 0.0400, 0.0169 (+15 %)
 
 
 def test_lammps_sph_sod_waves_where_exact(sod100):
@@ -82,9 +82,10 @@ def test_input_places_particles_symmetric_about_interface():
 def test_measurement_under_mpi_matches_serial(sod100, tmp_path):
     """The case runner gathers the final state through write_dump, so a 2-rank run is measured
     like a serial one.  LAMMPS SPH is not bitwise reproducible across summation orders: in
-    serial, switching off atom sorting alone (atom_modify sort 0 0) moves single particle
-    densities by up to 0.024 at the contact; 2 ranks move L1(rho) by 0.16 % (0.014657 vs
-    0.014634).  Tolerance 2 %: far below the 40 % between resolution levels."""
+    serial, switching off atom sorting alone (atom_modify sort 0 0) moved single particle
+    densities by up to 0.024 at the contact (support 4), and 2 ranks moved L1(rho) by 0.16 %
+    there (0.014657 vs 0.014634; at support 6: 0.016529 vs 0.016532).  Tolerance 2 %: far
+    below the factor 2 between resolution levels."""
     m2 = shock_tube(100, nprocs=2, cwd=tmp_path)
     assert m2.nprocs == 2 and m2.particles == sod100.particles and m2.steps == sod100.steps
     for k in ("rho", "u", "p"):
