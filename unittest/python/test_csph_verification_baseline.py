@@ -46,8 +46,9 @@ def test_lammps_sph_sod_waves_where_exact(sod100):
     band = (x > 0.55) & (x < 0.8)
     xc = x[band][np.nonzero(rho[band] > mid_c)[0].max()]
     assert abs(xs - x_shock) < 0.08 and abs(xc - x_contact) < 0.08, (xs, x_shock, xc, x_contact)
-    # untouched states ahead of the waves are exact
-    far = (x > 0.95) & (x < 1.0)
+    # untouched states ahead of the waves are exact (the kernel-wide shock precursor of LAMMPS
+    # SPH reaches ~0.12 = 12 dx ahead of the shock at 0.85: 0.12562 at 0.94, 0.12505 at 0.98)
+    far = (x > 0.98) & (x < 1.1)
     np.testing.assert_allclose(rho[far], 0.125, rtol=1e-3)
 
 
