@@ -1,7 +1,9 @@
 """Example runs against their reference logs (LAMMPS convention log.<date>.<name>.<compiler>.<N>):
 run examples/<scene>/in.<name> on N ranks in a scratch copy of its folder and compare every thermo
 column of every run with the reference, within a relative tolerance (default 1e-6 of the column's
-scale; override per example with a line `# regression: rtol=1e-4` in the input).
+scale, plus an absolute floor of 1e-10 of the largest column scale so that round-off in columns
+that should be zero, such as total momentum, does not count; override per example with a line
+`# regression: rtol=1e-4` in the input).
 
     python -m csph_vd3.regression [--gen-ref] [examples/<scene> ...]
 """
@@ -15,6 +17,8 @@ from pathlib import Path
 from csph_vd3.paths import EXAMPLES
 from csph_vd3.runner import parse_thermo, run_lammps
 
+_TIMING = ("CPU", "CPULeft", "TpS", "Cpu", "T/CPU", "S/CPU")
+ABS_FLOOR = 1e-10
 _REF = re.compile(r"^log\.(\d{1,2}[A-Za-z]{3}\d{2})\.(.+)\.g\+\+\.(\d+)$")
 
 
@@ -41,10 +45,10 @@ def compare(ref_blocks, new_blocks, rtol):
         if len(rb) != len(nb):
             problems.append(f"run {b}: {len(nb)} thermo rows, reference has {len(rb)}")
             continue
-        for col in rb[0]:
-            if col in ("CPU", "CPULeft", "TpS", "Cpu"):
-                continue
-            scale = max(max(abs(r[col]) for r in rb), 1e-300)
+        cols = [c for c in rb[0] if c not in _TIMING]
+        floor = ABS_FLOOR * max([abs(r[c]) for r in rb for c in cols if c != "Step"] or [0.0])
+        for col in cols:
+            scale = max(max(abs(r[col]) for r in rb), floor / rtol, 1e-300)
             for k, (r, n) in enumerate(zip(rb, nb)):
                 if col not in n:
                     problems.append(f"run {b}: column {col} missing")

@@ -108,3 +108,13 @@ def test_mpi_runs_match_serial(run, tmp_path, nprocs):
     for ra, rb in zip(a, b):
         for col in ("Temp", "E_pair", "TotEng", "Press"):
             assert rb[col] == pytest.approx(ra[col], rel=1e-9), (col, ra["Step"])
+
+
+def test_regression_compare_tolerances():
+    from csph_vd3.regression import compare, parse_thermo
+    ref = parse_thermo("Step Temp Px\n0 1.0 1e-17\n10 2.0 -3e-17\n")
+    same = parse_thermo("Step Temp Px\n0 1.0 -2e-17\n10 2.0000000001 4e-17\n")
+    off = parse_thermo("Step Temp Px\n0 1.0 1e-17\n10 2.001 -3e-17\n")
+    assert compare(ref, same, 1e-6) == []          # round-off in a zero column does not count
+    assert "Temp" in compare(ref, off, 1e-6)[0]    # a real change does
+    assert compare(ref, ref[:0], 1e-6)             # a missing run block does
