@@ -1,0 +1,182 @@
+"""VD3 dynamic benchmark: brick vs tiled+rcb vs VD3 (flow only, balanced) on two 2-d problems.
+
+    LAMMPS_PLUGIN_PATH=... build/venv/bin/python bench/vd3/run_bench.py [--quick]
+
+8 ranks (oversubscribed on this 2-core machine) for the decomposition metrics; wall time on
+2 ranks. Writes bench/vd3/results/{results.md,results.json,*.png}.
+"""
+import argparse
+import json
+import re
+import time
+from pathlib import Path
+
+import numpy as np
+
+from csph_vd3.runner import run_lammps
+
+HERE = Path(__file__).resolve().parent
+OUT = HERE / "results"
+METHODS = ["brick", "rcb", "rcbtime", "vd3flow", "vd3bal"]
+LABEL = {"brick": "brick (static)", "rcb": "tiled + balance rcb (neigh)",
+         "rcbtime": "tiled + balance rcb (time)", "vd3flow": "VD3 sigma=0 (flow only)",
+         "vd3bal": "VD3 sigma=0.7 (count)"}
+PROBLEMS = ["expand", "blast"]
+
+STAT = re.compile(r"^(Nlocal|Nghost):\s+(\S+) ave\s+(\S+) max\s+(\S+) min", re.M)
+LOOP = re.compile(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps", re.M)
+SECTION = re.compile(r"^(Pair|Neigh|Comm|Modify)\s+\|\s*(\S+)\s*\|\s*(\S+)\s*\|\s*(\S+)", re.M)
+
+
+def owners(path):
+    """proc of every atom (sorted by id) per dump snapshot."""
+    snaps, lines = [], path.read_text().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: NUMBER OF ATOMS"):
+            n = int(lines[i + 1])
+            i += 2
+            while not lines[i].startswith("ITEM: ATOMS"):
+                i += 1
+            a = np.array([[int(float(v)) for v in l.split()] for l in lines[i + 1:i + 1 + n]])
+            snaps.append(a)
+            i += 1 + n
+        else:
+            i += 1
+    return snaps
+
+
+def moved(snaps):
+    """atoms whose owner changed between consecutive snapshots (same ids in both)."""
+    out = []
+    for a, b in zip(snaps[:-1], snaps[1:]):
+        common, ia, ib = np.intersect1d(a[:, 0], b[:, 0], return_indices=True)
+        out.append(int(np.sum(a[ia, 1] != b[ib, 1])))
+    return out
+
+
+def one(problem, method, nprocs, nchunk, chunk, dump, tmp):
+    cwd = tmp / f"{problem}_{method}_{nprocs}"
+    t0 = time.time()
+    res = run_lammps((HERE / "in.vd3_bench").read_text(), nprocs=nprocs, cwd=cwd,
+                     variables={"problem": problem, "method": method, "nchunk": nchunk,
+                                "chunk": chunk, "dumpevery": 100 if dump else 0})
+    wall = time.time() - t0
+    if not res.ok:
+        raise RuntimeError(f"{problem} {method}: {res.stdout[-1500:]} {res.stderr[-1500:]}")
+    text = res.stdout
+    stats = STAT.findall(text)
+    nloc = [tuple(map(float, s[1:])) for s in stats if s[0] == "Nlocal"]
+    ngh = [tuple(map(float, s[1:])) for s in stats if s[0] == "Nghost"]
+    loops = [float(m[0]) for m in LOOP.findall(text)]
+    sec = {}
+    for name, lo, avg, hi in SECTION.findall(text):
+        sec.setdefault(name, []).append(float(avg))
+    rec = {"imbalance": [hi / ave if ave else 1.0 for ave, hi, lo in nloc],
+           "ghost_max": [g[1] for g in ngh], "ghost_ave": [g[0] for g in ngh],
+           "loop": loops, "loop_total": sum(loops), "wall": wall,
+           "modify": sum(sec.get("Modify", [])), "comm": sum(sec.get("Comm", []))}
+    # VD3: the fix's own counters from the last thermo row of every chunk
+    if method.startswith("vd3"):
+        rec["vd3_migrated"] = [r[-1].get("f_bal", 0.0) for r in res.thermo]
+    if dump:
+        mv = moved(owners(cwd / "owners.dump"))
+        rec["moved_per_100"] = mv
+    return rec
+
+
+def extra_vd3(problem, method, nprocs, nchunk, chunk, tmp):
+    """rebalance counters of fix vd3/balance: migrated per rebalance and rebalance cost."""
+    cwd = tmp / f"{problem}_{method}_{nprocs}_c"
+    deck = (HERE / "in.vd3_bench").read_text().replace(
+        "thermo_style custom step temp pe atoms f_bal",
+        "thermo_style custom step temp pe atoms f_bal f_bal[2] f_bal[5] f_bal[6]")
+    res = run_lammps(deck, nprocs=nprocs, cwd=cwd,
+                     variables={"problem": problem, "method": method, "nchunk": nchunk,
+                                "chunk": chunk, "dumpevery": 0})
+    rows = [r for block in res.thermo for r in block]
+    mig = [r["f_bal[2]"] for r in rows if r["Step"] % 100 == 0 and r["Step"] > 0]
+    return {"migrated_per_rebalance": mig, "rebalances": rows[-1]["f_bal[5]"],
+            "rebalance_time": rows[-1]["f_bal[6]"]}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    nchunk, chunk = (3, 200) if args.quick else (10, 300)
+    tmp = Path("/tmp/vd3_bench_runs")
+    OUT.mkdir(parents=True, exist_ok=True)
+    data = {"nchunk": nchunk, "chunk": chunk, "runs": {}}
+    for problem in PROBLEMS:
+        for method in METHODS:
+            key = f"{problem}/{method}"
+            rec = one(problem, method, 8, nchunk, chunk, True, tmp)
+            if method.startswith("vd3"):
+                rec.update(extra_vd3(problem, method, 8, nchunk, chunk, tmp))
+            rec2 = one(problem, method, 2, nchunk, chunk, False, tmp)
+            rec["loop_2ranks"] = rec2["loop_total"]
+            data["runs"][key] = rec
+            print(key, f"imb_final={rec['imbalance'][-1]:.3f}",
+                  f"loop8={rec['loop_total']:.2f}s loop2={rec['loop_2ranks']:.2f}s", flush=True)
+            (OUT / "results.json").write_text(json.dumps(data, indent=1))
+    report(data)
+
+
+def report(data):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    steps = [data["chunk"] * (i + 1) for i in range(data["nchunk"])]
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8))
+    for row, problem in enumerate(PROBLEMS):
+        for method in METHODS:
+            r = data["runs"][f"{problem}/{method}"]
+            axes[row][0].plot(steps, r["imbalance"], "o-", label=LABEL[method])
+            axes[row][1].plot(steps, r["ghost_max"], "o-", label=LABEL[method])
+            mv = r.get("moved_per_100", [])
+            axes[row][2].plot([100 * (i + 1) for i in range(len(mv))], mv, "-", label=LABEL[method])
+        axes[row][0].set_ylabel(f"{problem}\nimbalance (max/mean atoms)")
+        axes[row][1].set_ylabel("ghost atoms, max over ranks")
+        axes[row][2].set_ylabel("atoms changing owner per 100 steps")
+        for ax in axes[row]:
+            ax.set_xlabel("step")
+    axes[0][0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(OUT / "vd3_bench.png", dpi=90)
+
+    lines = ["# VD3 dynamic benchmark (2-d LJ, 8 ranks oversubscribed on 2 cores)", "",
+             f"{data['nchunk']} chunks of {data['chunk']} steps; rebalancing every 100 steps. "
+             "Imbalance = max/mean owned atoms at chunk ends; ghosts from the LAMMPS summary; "
+             "migration = atoms whose owner rank changed between dumps 100 steps apart "
+             "(all migration, rebalancing and ordinary exchange). Loop times on 8 oversubscribed "
+             "ranks are not performance numbers; the 2-rank column is wall time on 2 real cores.",
+             "", "Regenerate: `LAMMPS_PLUGIN_PATH=<plugins> build/venv/bin/python "
+             "bench/vd3/run_bench.py`", ""]
+    for problem in PROBLEMS:
+        lines += [f"## {problem}", "",
+                  "| method | imbalance mean / final | ghost max (mean over run) | moved per 100 steps "
+                  "(mean) | VD3 migrated per rebalance (mean) | rebalance time s (% of loop) "
+                  "| loop 8 ranks s | loop 2 ranks s |",
+                  "|---|---|---|---|---|---|---|---|"]
+        for method in METHODS:
+            r = data["runs"][f"{problem}/{method}"]
+            mv = r.get("moved_per_100", [0])
+            mig = r.get("migrated_per_rebalance")
+            cost = r.get("rebalance_time")
+            lines.append(
+                f"| {LABEL[method]} | {np.mean(r['imbalance']):.3f} / {r['imbalance'][-1]:.3f} | "
+                f"{np.mean(r['ghost_max']):.0f} | {np.mean(mv):.1f} | "
+                f"{np.mean(mig):.1f} | " if mig else
+                f"| {LABEL[method]} | {np.mean(r['imbalance']):.3f} / {r['imbalance'][-1]:.3f} | "
+                f"{np.mean(r['ghost_max']):.0f} | {np.mean(mv):.1f} | - | ")
+            lines[-1] += (f"{cost:.3f} ({100 * cost / r['loop_total']:.1f} %) | " if cost is not None
+                          else "- | ")
+            lines[-1] += f"{r['loop_total']:.2f} | {r['loop_2ranks']:.2f} |"
+        lines.append("")
+    lines += ["![imbalance, ghosts, migration](vd3_bench.png)", ""]
+    (OUT / "results.md").write_text("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
