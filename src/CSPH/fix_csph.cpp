@@ -430,8 +430,11 @@ void FixCSPH::final_integrate()
 
 void FixCSPH::end_of_step()
 {
-  eos_local(rho(), e());
+  // the time step uses c of the predicted state (pre_force); the final state's P and c are
+  // only needed where something may be written (and they are checked there)
   if (adaptive) choose_dt(false);
+  if (update->ntimestep == output->next || update->ntimestep == update->laststep)
+    eos_local(rho(), e());
 }
 
 void FixCSPH::choose_dt(bool first)
