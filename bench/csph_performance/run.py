@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """CSPH performance against LAMMPS's SPH package (issue 3, "Performance").
 
-1. Cost per particle-step on a periodic ideal gas at rest (rho 1, e 2.5, gamma 1.4), the same
+1. Cost per particle-step (CSPH with continuity '-cont' or summation density) on a periodic ideal gas at rest (rho 1, e 2.5, gamma 1.4), the same
    particles and the same kernel support (2.4 and 4 initial spacings = LAMMPS SPH's cut-off;
    CSPH h = support/2), fixed time step, serial:  3-D 24^3 = 13824 particles (sc lattice) and
    2-D 118^2 = 13924 particles (sq lattice).  Reports us/particle-step (LAMMPS loop time),
@@ -10,8 +10,9 @@
    and the 1 -> 2 rank speed-up (3-D, support 4).
 2. Shock tube time-to-error: LAMMPS's examples/PACKAGES/sph/shock_tube/shock3d.lmp run as
    shipped (16064 particles, 400 steps), its L1(rho) against the exact solution on [-50, 50] at
-   t = 20; then CSPH variants on the same initial data (2-D strip, case 'lammps_tube') at
-   increasing resolution until they reach that error: their run time against LAMMPS's.
+   t = 20; then CSPH variants on the same initial data (2-D strip, case 'lammps_tube', support
+   6 spacings) at increasing resolution until they reach that error: their run time against
+   LAMMPS's.
 Writes results/performance.md and results/performance.json.
 Usage:  build/venv/bin/python bench/csph_performance/run.py [--steps 100] [--skip-tube]
 """
@@ -34,11 +35,13 @@ from csph_vd3.paths import lammps_paths  # noqa: E402
 from csph_vd3.riemann_exact import sample  # noqa: E402
 from csph_vd3.runner import run_lammps  # noqa: E402
 
-METHODS = {
+METHODS = {  # name: (solver, order, limiter, density)
     "lammps-sph": None,
-    "csph-o1-acoustic": ("acoustic", 1, None),
-    "csph-o2-acoustic-minmod": ("acoustic", 2, "minmod"),
-    "csph-o1-hllc": ("hllc", 1, None),
+    "csph-o1-acoustic-cont": ("acoustic", 1, None, "continuity"),
+    "csph-o1-acoustic": ("acoustic", 1, None, "summation"),
+    "csph-o1-hllc-cont": ("hllc", 1, None, "continuity"),
+    "csph-o2-acoustic-minmod-cont": ("acoustic", 2, "minmod", "continuity"),
+    "csph-o2-hllc-vanleer": ("hllc", 2, "vanleer", "summation"),
 }
 
 
@@ -62,8 +65,8 @@ def gas_input(meth, dim, n, support, steps):
                 f"pair_coeff * * sph/rhosum {support}\npair_coeff * * sph/idealgas 0.75 {support}\n",
                 "fix integrate all sph\n"]
     else:
-        solver, order, lim = METHODS[meth]
-        out += ["fix hub all csph adaptive no\n", "fix eos all csph/eos 1 ideal/gas 1.4\n",
+        solver, order, lim, dens = METHODS[meth]
+        out += [f"fix hub all csph adaptive no density {dens}\n", "fix eos all csph/eos 1 ideal/gas 1.4\n",
                 "set type 1 d_csph_rho 1.0\nset type 1 d_csph_e 2.5\n",
                 f"pair_style csph kernel wendland/c2 solver {solver} order {order}"
                 + (f" limiter {lim}" if lim else "") + "\n",
@@ -129,8 +132,8 @@ def main():
     ap.add_argument("--skip-tube", action="store_true")
     ap.add_argument("--skip-cost", action="store_true")
     ap.add_argument("--tube-methods", nargs="*",
-                    default=["csph-o2-hllc-vanleer-hadapt", "csph-o1-acoustic-hadapt",
-                             "csph-o2-acoustic-minmod", "csph-o1-acoustic"])
+                    default=["csph-o2-hllc-vanleer", "csph-o2-acoustic-minmod", "csph-o1-acoustic",
+                             "csph-o2-hllc-vanleer-hadapt"])
     ap.add_argument("--out", default=str(HERE / "results"))
     a = ap.parse_args()
     out = Path(a.out)
@@ -160,7 +163,7 @@ def main():
             slope = (big["memory_mb_per_rank"] - small["memory_mb_per_rank"]) * 1048576 / (
                 big["particles"] - small["particles"])
             mem_rows.append({"method": meth, "bytes_per_particle": slope})
-        for meth in ("lammps-sph", "csph-o1-acoustic"):
+        for meth in ("lammps-sph", "csph-o1-acoustic-cont", "csph-o1-acoustic"):
             try:
                 one = next(r for r in rows if r["method"] == meth and r["dim"] == 3 and r["support"] == 4.0)
                 two = min((cost(meth, 3, 24, 4.0, a.steps, nprocs=2) for _ in range(a.repeat)),
@@ -187,10 +190,10 @@ def main():
                 print(f"[perf] tube {meth} res {res}: L1 {m.l1['rho']:.4g} in {m.wall:.2f} s", flush=True)
                 if m.l1["rho"] <= ref["L1_rho"]:
                     break
-        # the LAMMPS SPH 2-D strip on the same data, for reference
-        for res in (1, 2):
-            m = shock_tube(res, method="lammps-sph", case="lammps_tube")
-            tries.append({"method": "lammps-sph (2-D strip)", "resolution": res,
+        # the LAMMPS SPH 2-D strip on the same data, for reference (support 6 and the example's 4)
+        for res, sup in ((1, 6.0), (2, 6.0), (1, 4.0), (2, 4.0)):
+            m = shock_tube(res, method="lammps-sph", case="lammps_tube", support=sup)
+            tries.append({"method": f"lammps-sph (2-D strip, support {sup:g})", "resolution": res,
                           "particles": m.particles, "steps": m.steps, "wall_s": m.wall,
                           "L1_rho": m.l1["rho"]})
         tube = {"reference": ref, "runs": tries}
