@@ -131,6 +131,8 @@ def main():
                     help="run each cost point this many times and keep the fastest (shared machine)")
     ap.add_argument("--skip-tube", action="store_true")
     ap.add_argument("--skip-cost", action="store_true")
+    ap.add_argument("--speedup-only", action="store_true",
+                    help="keep the stored cost/memory/tube results, remeasure 1 and 2 ranks")
     ap.add_argument("--tube-methods", nargs="*",
                     default=["csph-o2-hllc-vanleer", "csph-o2-acoustic-minmod", "csph-o1-acoustic",
                              "csph-o2-hllc-vanleer-hadapt"])
@@ -140,7 +142,7 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     old = json.loads((out / "performance.json").read_text()) if (out / "performance.json").exists() else {}
     rows, mem_rows, speed = old.get("cost", []), old.get("memory", []), old.get("speedup", [])
-    if not a.skip_cost:
+    if not a.skip_cost and not a.speedup_only:
         rows, mem_rows, speed = [], [], []
         for dim, n in ((3, 24), (2, 118)):
             for support in (2.4, 4.0):
@@ -173,6 +175,16 @@ def main():
             speed.append({"method": meth, "wall_1": one["wall_s"], "wall_2": two["wall_s"],
                           "speedup": one["wall_s"] / two["wall_s"]})
             print(f"[perf] {meth} 1->2 ranks speed-up {one['wall_s'] / two['wall_s']:.2f}", flush=True)
+    if a.speedup_only:
+        speed = []
+        for meth in ("lammps-sph", "csph-o1-acoustic-cont", "csph-o1-acoustic"):
+            one = min((cost(meth, 3, 24, 4.0, a.steps) for _ in range(a.repeat)), key=lambda q: q["wall_s"])
+            two = min((cost(meth, 3, 24, 4.0, a.steps, nprocs=2) for _ in range(a.repeat)),
+                      key=lambda q: q["wall_s"])
+            speed.append({"method": meth, "wall_1": one["wall_s"], "wall_2": two["wall_s"],
+                          "speedup": one["wall_s"] / two["wall_s"]})
+            print(f"[perf] {meth} 1->2 ranks speed-up {one['wall_s'] / two['wall_s']:.2f}", flush=True)
+        a.skip_tube = True
     tube = old.get("tube", {})
     if not a.skip_tube:
         ref = lammps_example_tube()
