@@ -290,6 +290,7 @@ void FixVD3Balance::rebalance()
   const VD3::Box &box = c->box();
   const double rc = neighbor->cutneighmax;
   double dg[3] = {0.0, 0.0, 0.0}, dw = 0.0;
+  int nface = 0;
   for (const auto &f : cell.faces) {
     if (f.nbr < 0 || f.nbr == me) continue;
     double e[3], r = 0.0;
@@ -307,6 +308,7 @@ void FixVD3Balance::rebalance()
     step = std::max(-cap * r, std::min(cap * r, step));
     for (int k = 0; k < 3; k++) dg[k] += step * e[k] / r;
     dw += 2.0 * r * step;
+    nface++;
   }
 
   double dr[3];
@@ -319,8 +321,11 @@ void FixVD3Balance::rebalance()
   for (int k = 0; k < 3; k++) mynew[k] = (cell.g[k] + dr[k] - box.lo[k]) / box.prd[k];
   double w = c->weights()[me];
   if (power) {
-    // the face to neighbour j moves by dw / (2 |g_i - g_j|): the same shifts as above
-    w += sigma * dw;
+    // the face to neighbour j moves by (dw_i - dw_j) / (2 |g_i - g_j|): averaged over the
+    // faces, as every neighbour changes its weight too; a vanished cell takes the largest
+    // weight again so that it reappears
+    if (nface) w += 0.5 * sigma * dw / nface;
+    if (cell.empty) w = *std::max_element(c->weights().begin(), c->weights().end());
   }
   mynew[3] = w;
   std::vector<double> all(4 * nprocs), frac(3 * nprocs), weights(nprocs);

@@ -190,3 +190,34 @@ def test_sph_package_within_brick_layout_spread(run, tmp_path):
         assert diff <= 3.0 * spread, (col, diff, spread)
     for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
         assert snap == list(range(1, 1001))
+
+
+def test_power_cells_keep_thermo(run, tmp_path):
+    # additively weighted cells: the weights change, the physics does not
+    steps = THERMO + "thermo 100\nrun 600\n"
+    ref = run(LJ_MELT + steps, nprocs=4, cwd=tmp_path / "brick")
+    (tmp_path / "vd3").mkdir()
+    (tmp_path / "vd3" / "gens.txt").write_text(BUNCHED_4)
+    res = run(LJ_MELT + "vd3 init file gens.txt\n"
+              "fix b all vd3/balance 20 sigma 1.0 power yes cells cells.txt\n"
+              + tag_dump(300) + steps.replace("atoms", "atoms f_b"), nprocs=4,
+              cwd=tmp_path / "vd3")
+    assert ref.ok and res.ok, res.stdout[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-8)
+    weights = [float(l.split()[5]) for l in (tmp_path / "vd3" / "cells.txt").read_text()
+               .splitlines() if l.startswith("cell ")]
+    assert max(weights) > 0.0                           # the balancing acted on the weights
+    rows = res.thermo[-1]
+    assert rows[-1]["f_b"] < rows[0]["f_b"]             # and reduced the imbalance
+    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
+        assert snap == list(range(1, 865))
+
+
+def test_time_load_runs(run, tmp_path):
+    # measured time is not reproducible: only check that it drives a valid run
+    res = run(LJ_MELT + "vd3 init random 6\nfix b all vd3/balance 50 sigma 0.5 load time\n"
+              + THERMO.replace("atoms", "atoms f_b[5]") + "thermo 100\nrun 300\n", nprocs=2,
+              cwd=tmp_path)
+    assert res.ok, res.stdout[-2000:]
+    assert res.thermo[-1][-1]["f_b[5]"] == 6
+    assert res.thermo[-1][-1]["Atoms"] == 864
