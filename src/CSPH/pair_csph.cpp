@@ -355,6 +355,10 @@ template <int KERNEL, int HVAR> void PairCSPH::gradients()
   double **v = hub->v_eval();
 
   if (nall) memset(&grad[0][0], 0, sizeof(double) * NGRAD * nall);
+  bigint npairs = 0;
+  for (int ii = 0; ii < list->inum; ii++) npairs += list->numneigh[list->ilist[ii]];
+  if ((bigint) geom.size() < 3 * npairs) geom.resize(3 * npairs);
+  double *gcache = geom.data();
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int itype = type[i];
@@ -368,12 +372,20 @@ template <int KERNEL, int HVAR> void PairCSPH::gradients()
       const int jtype = type[j];
       const double dx = x[j][0] - xi, dy = x[j][1] - yi, dz = x[j][2] - zi;
       const double rsq = dx * dx + dy * dy + dz * dz;
+      double *gc3 = gcache;
+      gcache += 3;
+      gc3[0] = 0.0;
       if (rsq >= cutsq[itype][jtype]) continue;
       double hi, gn;
       if (!pair_kernel<HVAR>(i, j, itype, jtype, rsq, hi, gn)) continue;
       const double r = std::sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const double G = gn * Kernel<KERNEL>::g(r * hi);
+      gc3[0] = G;
+      gc3[1] = rinv;
+      gc3[2] = r;
       // G/r times (x_j - x_i) = grad_i W_ij
-      const double gr = gn * Kernel<KERNEL>::g(r * hi) / r;
+      const double gr = G * rinv;
       const double gw[3] = {gr * dx, gr * dy, gr * dz};
       const double volj = (rmass ? rmass[j] : mass[jtype]) * rhoinv[j];
       const double drh = rho[j] - f0[0], dp = p[j] - f0[1];
@@ -444,6 +456,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
   const double *pfloor = hub->p_floor().data();
   const Gas *gas = hub->gas_type().data();
 
+  const double *gcache = geom.data();
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int itype = type[i];
@@ -458,14 +471,24 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
       const double dx = x[j][0] - xi, dy = x[j][1] - yi, dz = x[j][2] - zi;
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cutsq[itype][jtype]) continue;
-      double hi, gn;
-      if (!pair_kernel<FLAGS & F_HVAR>(i, j, itype, jtype, rsq, hi, gn)) continue;
-      const double r = std::sqrt(rsq);
-      const double rinv = 1.0 / r;
+      double r, rinv, G;
+      if constexpr (RECON != FIRST) {
+        const double *gc3 = gcache;
+        gcache += 3;
+        G = gc3[0];
+        if (G == 0.0) continue;
+        rinv = gc3[1];
+        r = gc3[2];
+      } else {
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq >= cutsq[itype][jtype]) continue;
+        double hi, gn;
+        if (!pair_kernel<FLAGS & F_HVAR>(i, j, itype, jtype, rsq, hi, gn)) continue;
+        r = std::sqrt(rsq);
+        rinv = 1.0 / r;
+        G = gn * Kernel<KERNEL>::g(r * hi);
+      }
       const double ex = dx * rinv, ey = dy * rinv, ez = dz * rinv;
-      const double G = gn * Kernel<KERNEL>::g(r * hi);
       const double ui = vxi * ex + vyi * ey + vzi * ez;
       const double uj = v[j][0] * ex + v[j][1] * ey + v[j][2] * ez;
       const double rhoj = rho[j];
@@ -760,5 +783,5 @@ void PairCSPH::read_restart(FILE *fp)
 
 double PairCSPH::memory_usage()
 {
-  return (double) nmax_grad * (NGRAD + 1) * sizeof(double);
+  return (double) nmax_grad * (NGRAD + 1) * sizeof(double) + geom.capacity() * sizeof(double);
 }

@@ -66,6 +66,9 @@ class PairCSPH : public Pair {
   static constexpr int NGRAD = 12;
   double **grad;
   double *rhoinv;    // 1/rho of local + ghost atoms
+  // order 2: (G, 1/r, r) of every neighbour-list entry from the gradient pass (G = 0 out of
+  // range), reused by the flux pass
+  std::vector<double> geom;
   double *hatom;     // per-particle smoothing length (h adaptive)
   double eta;        // h = eta (m/rho)^(1/d), capped by the pair_coeff h; 0 = fixed h
   double knorm;      // kernel normalisation A_d
