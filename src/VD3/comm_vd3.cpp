@@ -32,7 +32,7 @@ static constexpr double SMALL = 1.0e-9;
 /* ---------------------------------------------------------------------- */
 
 CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
-    CommTiled(lmp, oldcomm), slab(-1), time_cells(0.0), nmigrated(0), nlinks(0), cutlinks(-1.0),
+    CommTiled(lmp, oldcomm), images(1), slab(-1), time_cells(0.0), nmigrated(0), nlinks(0), cutlinks(-1.0),
     nswap_vd3(0)
 {
   prevlayout = oldcomm->layout;
@@ -94,6 +94,7 @@ void CommVD3::set_vbox()
     vbox.periodic[k] = domain->periodicity[k];
   }
   if (vbox.dimension == 2) vbox.periodic[2] = 0;
+  for (int k = 0; k < 3; k++) vbox.images[k] = vbox.periodic[k] && images;
 }
 
 /* ---------------------------------------------------------------------- */

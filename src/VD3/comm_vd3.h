@@ -63,6 +63,7 @@ class CommVD3 : public CommTiled {
   void check_styles();    // refuse styles that need brick comm or read the RCB split    // this rank's cell geometry, one block of text
 
   int prevlayout;     // layout of the comm vd3 replaced (to go back to it)
+  int images;            // 1: cells wrap around periodic faces, 0: cells end at box faces
   int slab;              // generators kept in the mid-plane normal to this axis (-1: none)
   double time_cells;     // wall time spent building cells and links (cumulative)
   bigint nmigrated;      // atoms this rank sent away in the last exchange

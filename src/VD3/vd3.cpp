@@ -41,6 +41,7 @@ void VD3Command::command(int narg, char **arg)
   std::vector<double> frac(3 * nprocs, 0.5);
   auto *vd3 = dynamic_cast<CommVD3 *>(comm);
   int slab = -1;
+  int images = vd3 ? vd3->images : 1;
 
   enum { CENTRES, LATTICE, RANDOM, FILE } init = CENTRES;
   int nlat[3] = {1, 1, 1}, seed = 0;
@@ -76,6 +77,10 @@ void VD3Command::command(int narg, char **arg)
         iarg += 3;
       } else
         error->all(FLERR, iarg + 1, "Unknown vd3 init style {}", arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "images") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "vd3 images", error);
+      images = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "slab") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "vd3 slab", error);
       if (strcmp(arg[iarg + 1], "x") == 0) slab = 0;
@@ -134,6 +139,7 @@ void VD3Command::command(int narg, char **arg)
   } else weights = vd3->weights();
   vd3->check_styles();
   vd3->slab = slab;
+  vd3->images = images;
   vd3->set_generators(frac, weights);
   vd3->migrate();
 

@@ -51,7 +51,7 @@ void VD3::compute_cell(const Box &b, int ngen, const double *gen, const double *
   if (w) wmin = *std::min_element(w, w + ngen);
 
   voro::container_poly con(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2], nb[0], nb[1],
-                           nb[2], b.periodic[0], b.periodic[1], b.periodic[2], 8);
+                           nb[2], b.images[0], b.images[1], b.images[2], 8);
   for (int k = 0; k < ngen; k++)
     con.put(k, gen[3 * k], gen[3 * k + 1], gen[3 * k + 2], w ? std::sqrt(w[k] - wmin) : 0.0);
 
@@ -105,7 +105,7 @@ void VD3::compute_cell(const Box &b, int ngen, const double *gen, const double *
     if (face.nbr >= 0) {
       double best = -2.0;
       int lim[3];
-      for (int k = 0; k < 3; k++) lim[k] = b.periodic[k] ? 1 : 0;
+      for (int k = 0; k < 3; k++) lim[k] = b.images[k] ? 1 : 0;
       for (int i = -lim[0]; i <= lim[0]; i++)
         for (int j = -lim[1]; j <= lim[1]; j++)
           for (int l = -lim[2]; l <= lim[2]; l++) {
@@ -135,7 +135,7 @@ void VD3::cell_pieces(const Box &b, const Cell &cell, double pad, std::vector<do
   boxes.clear();
   if (cell.empty) return;
   int lim[3];
-  for (int k = 0; k < 3; k++) lim[k] = b.periodic[k] ? 1 : 0;
+  for (int k = 0; k < 3; k++) lim[k] = b.images[k] ? 1 : 0;
   for (int i = -lim[0]; i <= lim[0]; i++)
     for (int j = -lim[1]; j <= lim[1]; j++)
       for (int l = -lim[2]; l <= lim[2]; l++) {
@@ -149,10 +149,14 @@ void VD3::cell_pieces(const Box &b, const Cell &cell, double pad, std::vector<do
           const double tol = 1.0e-10 * b.prd[k];
           double lo = cell.bbox[k] + t[k] * b.prd[k] - tol;
           double hi = cell.bbox[3 + k] + t[k] * b.prd[k] + tol;
-          if (b.periodic[k]) {
+          if (b.images[k]) {
             lo = std::max(lo, b.lo[k]);
             hi = std::min(hi, b.hi[k]);
             if (hi - lo <= 3.0 * tol) ok = false;
+          } else if (b.periodic[k]) {
+            // periodic box, cells ending at its faces: stored atoms are inside the box
+            lo = std::max(lo, b.lo[k]);
+            hi = std::min(hi, b.hi[k]);
           } else {
             // a wall side of the cell: atoms may sit on or slightly beyond it
             if (lo <= b.lo[k] + 2.0 * tol) lo -= pad;

@@ -17,7 +17,9 @@ namespace VD3 {
 
   struct Box {
     double lo[3], hi[3], prd[3];
-    int periodic[3];    // periodicity of the decomposition (z is never periodic in 2-D)
+    int periodic[3];    // periodicity of the box (ghost shifts; z is never periodic in 2-D)
+    int images[3];      // periodic images in the cell geometry and ownership (subset of the
+                        // above: without them cells end at the box faces, like bricks)
     int dimension;
   };
 
@@ -43,7 +45,7 @@ namespace VD3 {
   inline void minimg(const Box &b, double *d)
   {
     for (int k = 0; k < 3; k++)
-      if (b.periodic[k]) {
+      if (b.images[k]) {
         while (d[k] > 0.5 * b.prd[k]) d[k] -= b.prd[k];
         while (d[k] < -0.5 * b.prd[k]) d[k] += b.prd[k];
       }

@@ -84,6 +84,8 @@ CASES = {
                 "fix b all vd3/balance 20 sigma 0.5 load count", THERMO, 1e-8),
     "lj_melt_flow": (LJ_MELT, "vd3 init random 17",
                      "fix b all vd3/balance 10 sigma 0.0", THERMO, 1e-8),
+    "lj_melt_walls": (LJ_MELT, "vd3 init random 17 images no",
+                      "fix b all vd3/balance 10 sigma 0.5 scale distance", THERMO, 1e-8),
     "eam_pairs": (None, "vd3 init random 77",
                   "fix b all vd3/balance 10 sigma 0.7 load pairs", THERMO, 1e-8),
     "lj_2d_variable": (LJ_2D, "vd3 init random 5\nvariable w atom 1.0+x/lx",

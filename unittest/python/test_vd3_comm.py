@@ -24,7 +24,8 @@ def test_lj_melt_random_generators(run, tmp_path, nprocs):
     _pair(run, LJ_MELT, "vd3 init random 4821", nprocs, tmp_path=tmp_path)
 
 
-@pytest.mark.parametrize("init", ["init centres", "init lattice 2 2 1"])
+@pytest.mark.parametrize("init", ["init centres", "init lattice 2 2 1",
+                                  "init random 4821 images no", "init centres images no"])
 def test_lj_melt_other_seeds(run, tmp_path, init):
     _pair(run, LJ_MELT, "vd3 " + init, 4, tmp_path=tmp_path)
 
