@@ -48,7 +48,8 @@ static const char *const LIMITER_NAMES[] = {"none", "minmod", "vanleer"};
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
-    comm_mode(COMM_RATES), nmax_grad(0), grad(nullptr), rhoinv(nullptr), hatom(nullptr), eta(0.0),
+    comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), grad(nullptr), pk(nullptr), rates(nullptr),
+    hatom(nullptr), eta(0.0),
     knorm(0.0), dimension(3)
 {
   restartinfo = 1;
@@ -73,7 +74,8 @@ PairCSPH::~PairCSPH()
     memory->destroy(wnorm);
   }
   memory->destroy(grad);
-  memory->destroy(rhoinv);
+  memory->destroy(pk);
+  memory->destroy(rates);
   memory->destroy(hatom);
 }
 
@@ -212,7 +214,6 @@ void PairCSPH::grow_grad()
 {
   if (atom->nmax <= nmax_grad) return;
   nmax_grad = atom->nmax;
-  memory->grow(rhoinv, nmax_grad, "csph:rhoinv");
   if (eta > 0.0) memory->grow(hatom, nmax_grad, "csph:h");
   if (order == 2) {
     memory->destroy(grad);
@@ -248,28 +249,45 @@ void PairCSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  const int nall = atom->nlocal + atom->nghost;
-  double *drho = hub->drho();
-  double *de = hub->de();
-  memset(drho, 0, sizeof(double) * nall);
-  memset(de, 0, sizeof(double) * nall);
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
 
   if (hub->summation()) {
     if (kernel == WENDLAND_C2) density_sum<WENDLAND_C2>();
     if (kernel == WENDLAND_C4) density_sum<WENDLAND_C4>();
     if (kernel == CUBIC) density_sum<CUBIC>();
   }
+
   grow_grad();
+  if (atom->nmax > nmax_pack) {
+    nmax_pack = atom->nmax;
+    memory->destroy(pk);
+    memory->destroy(rates);
+    memory->create(pk, nmax_pack, NPACK, "csph:pack");
+    memory->create(rates, nmax_pack, 2, "csph:rates");
+  }
   {
     const double *rho = hub->rho_eval();
-    for (int i = 0; i < nall; i++) rhoinv[i] = 1.0 / rho[i];
-    if (eta > 0.0) {
-      const int *type = atom->type;
-      const double *rmass = atom->rmass;
-      const double *mass = atom->mass;
-      for (int i = 0; i < nall; i++)
-        hatom[i] = h_particle(type[i], rmass ? rmass[i] : mass[type[i]], rho[i]);
+    const double *p = hub->p();
+    const double *c = hub->c();
+    double **v = hub->v_eval();
+    const int *type = atom->type;
+    const double *rmass = atom->rmass;
+    const double *mass = atom->mass;
+    for (int i = 0; i < nall; i++) {
+      double *q = pk[i];
+      q[PV] = v[i][0];
+      q[PV + 1] = v[i][1];
+      q[PV + 2] = v[i][2];
+      q[PRHO] = rho[i];
+      q[PP] = p[i];
+      q[PC] = c[i];
+      q[PRINV] = 1.0 / rho[i];
+      q[PM] = rmass ? rmass[i] : mass[type[i]];
     }
+    if (eta > 0.0)
+      for (int i = 0; i < nall; i++) hatom[i] = h_particle(type[i], pk[i][PM], rho[i]);
+    if (nall) memset(&rates[0][0], 0, sizeof(double) * 2 * nall);
   }
   if (order == 2) {
     const bool hv = eta > 0.0;
@@ -284,6 +302,12 @@ void PairCSPH::compute(int eflag, int vflag)
   if (force->newton_pair) {
     comm_mode = COMM_RATES;
     comm->reverse_comm(this, 2);
+  }
+  double *drho = hub->drho();
+  double *de = hub->de();
+  for (int i = 0; i < nlocal; i++) {
+    drho[i] = rates[i][0];
+    de[i] = rates[i][1];
   }
   if (vflag_fdotr) virial_fdotr_compute();
 }
@@ -345,15 +369,9 @@ template <int KERNEL, int HVAR> void PairCSPH::gradients()
 {
   double **x = atom->x;
   const int *type = atom->type;
-  const double *rmass = atom->rmass;
-  const double *mass = atom->mass;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton = force->newton_pair;
-  const double *rho = hub->rho_eval();
-  const double *p = hub->p();
-  double **v = hub->v_eval();
-
   if (nall) memset(&grad[0][0], 0, sizeof(double) * NGRAD * nall);
   bigint npairs = 0;
   for (int ii = 0; ii < list->inum; ii++) npairs += list->numneigh[list->ilist[ii]];
@@ -362,9 +380,10 @@ template <int KERNEL, int HVAR> void PairCSPH::gradients()
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int itype = type[i];
-    const double voli = (rmass ? rmass[i] : mass[itype]) * rhoinv[i];
+    const double *qi = pk[i];
+    const double voli = qi[PM] * qi[PRINV];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double f0[5] = {rho[i], p[i], v[i][0], v[i][1], v[i][2]};
+    const double f0[5] = {qi[PRHO], qi[PP], qi[PV], qi[PV + 1], qi[PV + 2]};
     const int *jlist = list->firstneigh[i];
     double gi[NGRAD] = {0.0};
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
@@ -387,9 +406,10 @@ template <int KERNEL, int HVAR> void PairCSPH::gradients()
       // G/r times (x_j - x_i) = grad_i W_ij
       const double gr = G * rinv;
       const double gw[3] = {gr * dx, gr * dy, gr * dz};
-      const double volj = (rmass ? rmass[j] : mass[jtype]) * rhoinv[j];
-      const double drh = rho[j] - f0[0], dp = p[j] - f0[1];
-      const double dvx = v[j][0] - f0[2], dvy = v[j][1] - f0[3], dvz = v[j][2] - f0[4];
+      const double *qj = pk[j];
+      const double volj = qj[PM] * qj[PRINV];
+      const double drh = qj[PRHO] - f0[0], dp = qj[PP] - f0[1];
+      const double dvx = qj[PV] - f0[2], dvy = qj[PV + 1] - f0[3], dvz = qj[PV + 2] - f0[4];
       const double gij[NGRAD] = {drh * gw[0],
                                  drh * gw[1],
                                  drh * gw[2],
@@ -442,16 +462,8 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
   double **x = atom->x;
   double **f = atom->f;
   const int *type = atom->type;
-  const double *rmass = atom->rmass;
-  const double *mass = atom->mass;
   const int nlocal = atom->nlocal;
   const int newton = force->newton_pair;
-  const double *rho = hub->rho_eval();
-  const double *p = hub->p();
-  const double *c = hub->c();
-  double **v = hub->v_eval();
-  double *drho = hub->drho();
-  double *de = hub->de();
   const double *s_type = hub->shock_s().data();
   const double *pfloor = hub->p_floor().data();
   const Gas *gas = hub->gas_type().data();
@@ -461,9 +473,10 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     const int i = list->ilist[ii];
     const int itype = type[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double rhoi = rho[i], pi = p[i], ci = c[i], rhoinvi = rhoinv[i];
-    const double mi = rmass ? rmass[i] : mass[itype];
+    const double *qi = pk[i];
+    const double vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
+    const double rhoi = qi[PRHO], pi = qi[PP], ci = qi[PC], rhoinvi = qi[PRINV];
+    const double mi = qi[PM];
     const int *jlist = list->firstneigh[i];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
 
@@ -489,11 +502,12 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
         G = gn * Kernel<KERNEL>::g(r * hi);
       }
       const double ex = dx * rinv, ey = dy * rinv, ez = dz * rinv;
+      const double *qj = pk[j];
       const double ui = vxi * ex + vyi * ey + vzi * ez;
-      const double uj = v[j][0] * ex + v[j][1] * ey + v[j][2] * ez;
-      const double rhoj = rho[j];
+      const double uj = qj[PV] * ex + qj[PV + 1] * ey + qj[PV + 2] * ez;
+      const double rhoj = qj[PRHO], pj = qj[PP], cj = qj[PC];
 
-      State L{rhoi, ui, pi, ci}, R{rhoj, uj, p[j], c[j]};
+      State L{rhoi, ui, pi, ci}, R{rhoj, uj, pj, cj};
       const double pf = pfloor[itype] > pfloor[jtype] ? pfloor[itype] : pfloor[jtype];
       if constexpr (RECON != FIRST) {
         // reconstruct rho, u, P to the pair midpoint (c stays the particle's); keep first
@@ -503,9 +517,9 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
         const double dr = 0.5 * (rhoj - rhoi);
         const double rl = rhoi + limit<RECON>(hr * (gi[0] * ex + gi[1] * ey + gi[2] * ez), dr);
         const double rr = rhoj - limit<RECON>(hr * (gj[0] * ex + gj[1] * ey + gj[2] * ez), dr);
-        const double dp = 0.5 * (p[j] - pi);
+        const double dp = 0.5 * (pj - pi);
         const double pl = pi + limit<RECON>(hr * (gi[3] * ex + gi[4] * ey + gi[5] * ez), dp);
-        const double pr = p[j] - limit<RECON>(hr * (gj[3] * ex + gj[4] * ey + gj[5] * ez), dp);
+        const double pr = pj - limit<RECON>(hr * (gj[3] * ex + gj[4] * ey + gj[5] * ez), dp);
         // e.grad(v).e from the symmetric part
         const double exx = ex * ex, eyy = ey * ey, ezz = ez * ez;
         const double exy = 2.0 * ex * ey, exz = 2.0 * ex * ez, eyz = 2.0 * ey * ez;
@@ -518,7 +532,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
         const double ur = uj - limit<RECON>(hr * sj, du);
         if (rl > 0.0 && rr > 0.0 && pl >= pf && pr >= pf) {
           L = State{rl, ul, pl, ci};
-          R = State{rr, ur, pr, c[j]};
+          R = State{rr, ur, pr, cj};
         }
       }
 
@@ -526,8 +540,8 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       Riemann<SOLVER>::solve(L, R, s_type[itype], s_type[jtype], gas[itype], gas[jtype], ps, us);
       if (ps < pf) ps = pf;
 
-      const double mj = rmass ? rmass[j] : mass[jtype];
-      const double w = 2.0 * G * rhoinvi * rhoinv[j];
+      const double mj = qj[PM];
+      const double w = 2.0 * G * rhoinvi * qj[PRINV];
       const double fp = w * mi * mj * ps;
       fxi -= fp * ex;
       fyi -= fp * ey;
@@ -538,15 +552,15 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
         f[j][0] += fp * ex;
         f[j][1] += fp * ey;
         f[j][2] += fp * ez;
-        drho[j] += w * rhoj * rhoj * mi * (us - uj);
-        if (FLAGS & F_ENERGY) de[j] += w * mi * ps * us;
+        rates[j][0] += w * rhoj * rhoj * mi * (us - uj);
+        if (FLAGS & F_ENERGY) rates[j][1] += w * mi * ps * us;
       }
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
     f[i][2] += fzi;
-    drho[i] += drhoi;
-    if (FLAGS & F_ENERGY) de[i] += dei;
+    rates[i][0] += drhoi;
+    if (FLAGS & F_ENERGY) rates[i][1] += dei;
   }
 }
 
@@ -585,8 +599,6 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
   const double *p = hub->p();
   const double *c = hub->c();
   double **v = hub->v_eval();
-  double *drho = hub->drho();
-  double *de = hub->de();
   const double *s_type = hub->shock_s().data();
   const double *pfloor = hub->p_floor().data();
   const Gas *gas = hub->gas_type().data();
@@ -620,13 +632,13 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
     if (ps < pf) ps = pf;
     const double ma = rmass ? rmass[a] : mass[ta];
     const double mb = rmass ? rmass[b] : mass[tb];
-    const double w2 = 2.0 * G * rhoinv[a] * rhoinv[b];
+    const double w2 = 2.0 * G * pk[a][PRINV] * pk[b][PRINV];
     const double fp = w2 * ma * mb * ps;
     f[a][0] -= fp * ex;
     f[a][1] -= fp * ey;
     f[a][2] -= fp * ez;
-    drho[a] += w2 * rho[a] * rho[a] * mb * (ua - us);
-    if (FLAGS & F_ENERGY) de[a] -= w2 * mb * ps * us;
+    rates[a][0] += w2 * rho[a] * rho[a] * mb * (ua - us);
+    if (FLAGS & F_ENERGY) rates[a][1] -= w2 * mb * ps * us;
   };
 
   for (const auto &w : walls) {
@@ -671,13 +683,11 @@ void PairCSPH::unpack_forward_comm(int n, int first, double *buf)
 int PairCSPH::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
-  const double *drho = hub->drho();
-  const double *de = hub->de();
   const double *rho = hub->rho_eval();
   for (int i = first; i < first + n; i++) {
     if (comm_mode == COMM_RATES) {
-      buf[m++] = drho[i];
-      buf[m++] = de[i];
+      buf[m++] = rates[i][0];
+      buf[m++] = rates[i][1];
     } else if (comm_mode == COMM_RHO) {
       buf[m++] = rho[i];
     } else {
@@ -690,14 +700,12 @@ int PairCSPH::pack_reverse_comm(int n, int first, double *buf)
 void PairCSPH::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
-  double *drho = hub->drho();
-  double *de = hub->de();
   double *rho = hub->rho_eval();
   for (int k = 0; k < n; k++) {
     const int j = list[k];
     if (comm_mode == COMM_RATES) {
-      drho[j] += buf[m++];
-      de[j] += buf[m++];
+      rates[j][0] += buf[m++];
+      rates[j][1] += buf[m++];
     } else if (comm_mode == COMM_RHO) {
       rho[j] += buf[m++];
     } else {
@@ -783,5 +791,6 @@ void PairCSPH::read_restart(FILE *fp)
 
 double PairCSPH::memory_usage()
 {
-  return (double) nmax_grad * (NGRAD + 1) * sizeof(double) + geom.capacity() * sizeof(double);
+  return (double) nmax_grad * NGRAD * sizeof(double) + (double) nmax_pack * (NPACK + 2) * sizeof(double) +
+      geom.capacity() * sizeof(double);
 }

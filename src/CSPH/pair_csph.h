@@ -60,12 +60,15 @@ class PairCSPH : public Pair {
   class FixCSPH *hub;
 
   int comm_mode;
-  int nmax_grad;
+  int nmax_grad, nmax_pack;
   // particle gradients (order 2), one row per atom: [0,3) grad rho, [3,6) grad P, [6,12) the
   // symmetric part of grad v (xx yy zz xy xz yz): only e.grad(v).e enters the reconstruction
   static constexpr int NGRAD = 12;
   double **grad;
-  double *rhoinv;    // 1/rho of local + ghost atoms
+  // per-atom inputs of the pair loops in one cache line: vx vy vz rho P c 1/rho m
+  enum { PV = 0, PRHO = 3, PP = 4, PC = 5, PRINV = 6, PM = 7, NPACK = 8 };
+  double **pk;
+  double **rates;    // per-atom drho/dt, dE/dt accumulated by the pair (local + ghost)
   // order 2: (G, 1/r, r) of every neighbour-list entry from the gradient pass (G = 0 out of
   // range), reused by the flux pass
   std::vector<double> geom;
