@@ -1,7 +1,7 @@
 """CSPH against exact solutions, one modest resolution per case (about a second each), through
 the same case code as bench/csph_verification.  Every tolerance is the error measured at that
 resolution in the convergence tables (bench/csph_verification/results/README.md, plugin of
-22:41 UTC) plus 15 %, which stays below the next coarser level's error (so losing a level of
+23:07 UTC) plus 15 %, which stays below the next coarser level's error (so losing a level of
 accuracy fails); where the issue asks for more than CSPH reaches, the test states the
 requirement and is marked xfail(strict=True) with the measured value (it turns into a failure
 when fixed, so the mark must then go and the bound tighten).
