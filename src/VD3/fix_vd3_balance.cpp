@@ -202,16 +202,14 @@ void FixVD3Balance::pre_neighbor()
 
 void FixVD3Balance::statistics()
 {
-  {
-    bigint n = vd3()->nmigrated, ntot;
-    MPI_Allreduce(&n, &ntot, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-    migrated = ntot;
-    double g = atom->nghost, nl = atom->nlocal;
-    MPI_Allreduce(&g, &ghostmax, 1, MPI_DOUBLE, MPI_MAX, world);
-    MPI_Allreduce(&g, &ghostsum, 1, MPI_DOUBLE, MPI_SUM, world);
-    MPI_Allreduce(&nl, &nlocalmin, 1, MPI_DOUBLE, MPI_MIN, world);
-    MPI_Allreduce(&nl, &nlocalmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  }
+  bigint n = vd3()->nmigrated, ntot;
+  MPI_Allreduce(&n, &ntot, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  migrated = ntot;
+  double g = atom->nghost, nl = atom->nlocal;
+  MPI_Allreduce(&g, &ghostmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&g, &ghostsum, 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&nl, &nlocalmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&nl, &nlocalmax, 1, MPI_DOUBLE, MPI_MAX, world);
 }
 
 /* ---------------------------------------------------------------------- */
