@@ -52,6 +52,7 @@ FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
   if (modify->get_fix_by_style("^csph$").size() > 0)
     error->all(FLERR, "Only one fix csph may be defined");
 
+  external_forces = false;
   cfl = 0.3;
   fcfl = 0.25;
   vcfl = 0.5;
@@ -171,9 +172,17 @@ void FixCSPH::init()
   }
 
   // forces added before this fix's post_force would be taken for pair forces
+  external_forces = false;
+  bool after = false;
   for (auto *f : modify->get_fix_list()) {
-    if (f == this) break;
-    if (f->time_integrate == 0 && (modify->get_fix_mask(f) & POST_FORCE) && comm->me == 0)
+    if (f == this) {
+      after = true;
+      continue;
+    }
+    if (!(modify->get_fix_mask(f) & POST_FORCE)) continue;
+    if (after)
+      external_forces = true;
+    else if (comm->me == 0)
       error->warning(FLERR, "Fix {} adds forces before fix csph: define it after fix csph, or the "
                      "energy equation counts its work as pair work", f->id);
   }
@@ -294,6 +303,7 @@ void FixCSPH::setup_pre_force(int)
 
 void FixCSPH::post_force(int)
 {
+  if (!external_forces) return;    // f holds the pair forces only: no copy
   if (atom->nmax > nmax_fpair) {
     nmax_fpair = atom->nmax;
     memory->grow(fpair, nmax_fpair, 3, "csph:fpair");
@@ -322,6 +332,7 @@ void FixCSPH::setup(int vflag)
 
 void FixCSPH::initial_integrate(int)
 {
+  double **fpair = external_forces ? this->fpair : atom->f;
   if (dt_pending) {
     choose_dt(false);
     dt_pending = false;
@@ -398,6 +409,7 @@ void FixCSPH::pre_force(int)
 
 void FixCSPH::final_integrate()
 {
+  double **fpair = external_forces ? this->fpair : atom->f;
   const double dtf = 0.5 * update->dt;
   double **v = atom->v;
   double **f = atom->f;

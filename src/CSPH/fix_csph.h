@@ -76,6 +76,7 @@ class FixCSPH : public Fix {
   double *rho_p, *e_p, **vp;
   int nmax_fpair;
   double **fpair;    // pair forces of the last evaluation (local atoms)
+  bool external_forces;    // a fix after this one adds forces in post_force
   std::vector<CSPH::EOS *> eos_type;    // per atom type
   std::vector<double> s_type, pfloor_type;
   std::vector<CSPH::Gas> gas_type_;
