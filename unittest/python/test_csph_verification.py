@@ -84,11 +84,32 @@ def test_noh_plateaus(tmp_path):
     assert abs(m.extra["plateau"] / 4.0 - 1.0) < 0.03, m.extra
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "CSPH continuity density under strong compression: Noh planar plateau 2.8 (exact 4; the "
-    "particle number density there is 3.4); with `density summation` it is 4.01"))
+def _has_density_riemann():
+    """Plugins after the lead's 23:15 UTC decision: `density continuity` uses the pair-mean
+    velocity, `density riemann` the Riemann u* (biased under shocks)."""
+    from csph_vd3.runner import run_lammps
+    import tempfile
+    text = ("units lj\natom_style atomic\nregion b block 0 1 0 1 0 1\ncreate_box 1 b\n"
+            "fix hub all csph density riemann\n")
+    return run_lammps(text, cwd=tempfile.mkdtemp(prefix="csph-probe-")).ok
+
+
 def test_noh_planar_plateau_continuity(tmp_path):
+    """Continuity density (pair-mean velocity in the rate): Noh planar plateau 4 within 5 %."""
+    if not _has_density_riemann():
+        pytest.skip("plugin predates `density riemann`: its continuity rate still uses u* "
+                    "(plateau 2.8, see test_noh_planar_plateau_riemann)")
     m = run_case("noh_planar", "csph-o1-hllc-cont", 100, cwd=tmp_path)
+    assert abs(m.extra["plateau"] / 4.0 - 1.0) < 0.05, m.extra
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "continuity rate with the Riemann u* (`density riemann`, formerly `continuity`): the "
+    "pressure term of u* decompresses every shocked particle, Noh planar plateau 2.8 (exact 4; "
+    "particle number density 3.4); summation gives 4.01"))
+def test_noh_planar_plateau_riemann(tmp_path):
+    meth = "csph-o1-hllc-riemann" if _has_density_riemann() else "csph-o1-hllc-cont"
+    m = run_case("noh_planar", meth, 100, cwd=tmp_path)
     assert abs(m.extra["plateau"] / 4.0 - 1.0) < 0.05, m.extra
 
 

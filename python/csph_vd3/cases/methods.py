@@ -6,7 +6,9 @@ Names:  "lammps-sph"                       LAMMPS's SPH package (pair sph/rhosum
                                            fix sph; gamma = 1.4 is hard-coded there)
         "csph-o<1|2>-<solver>[-<limiter>][-cont|-hadapt]"  our CSPH (fix csph, pair csph), e.g.
                                            csph-o1-acoustic, csph-o2-hllc-vanleer: summation
-                                           density; -cont: continuity density; -hadapt:
+                                           density; -cont: continuity density; -riemann:
+                                           continuity with the Riemann u* (`density riemann`
+                                           of plugins after 23:15 UTC); -hadapt:
                                            continuity + per-particle h = 1.6 (m/rho)^(1/d), at
                                            most 3 spacings
 The smoothing scale is given the same way for all methods: `support` = kernel support radius
@@ -120,7 +122,8 @@ class CSPH(Method):
         if hadapt:
             density = self.density = "continuity"  # per-particle h needs the continuity density
         self.name = f"csph-o{order}-{solver}" + (f"-{limiter}" if limiter else "") + \
-            ("-hadapt" if hadapt else "-cont" if density == "continuity" else "")
+            ("-hadapt" if hadapt else "-cont" if density == "continuity" else
+             "-riemann" if density == "riemann" else "")
 
     def materials(self, mats):
         out = "".join(f"mass {t} {float(m.mass)!r}\n" for t, m in mats.items())
@@ -174,6 +177,8 @@ def method(name: str) -> Method:
         parts, hadapt, density = parts[:-1], 1.6, "continuity"
     elif parts[-1] == "cont":  # CSPH continuity-equation density instead of the kernel sum
         parts, density = parts[:-1], "continuity"
+    elif parts[-1] == "riemann":  # continuity rate with the Riemann u* (the slides' form)
+        parts, density = parts[:-1], "riemann"
     if parts[0] == "csph" and len(parts) in (3, 4) and parts[1] in ("o1", "o2"):
         return CSPH(order=int(parts[1][1]), solver=parts[2], density=density,
                     limiter=parts[3] if len(parts) == 4 else None, hadapt=hadapt)
