@@ -60,6 +60,7 @@ FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
   dtmin = 0.0;
   adaptive = true;
   summation_flag = false;
+  riemann_density = false;
   energy_flag = true;
 
   int iarg = 3;
@@ -85,10 +86,13 @@ FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
       adaptive = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (kw == "density") {
       const std::string d = arg[iarg + 1];
+      summation_flag = riemann_density = false;
       if (d == "continuity")
-        summation_flag = false;
+        ;
       else if (d == "summation")
         summation_flag = true;
+      else if (d == "riemann")
+        riemann_density = true;
       else
         error->all(FLERR, iarg + 1, "Unknown fix csph density option {}", d);
     } else {

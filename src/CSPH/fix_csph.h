@@ -60,6 +60,7 @@ class FixCSPH : public Fix {
   double *e() const;
   bool energy_equation() const { return energy_flag; }
   bool summation() const { return summation_flag; }
+  bool density_riemann() const { return riemann_density; }
   const std::vector<double> &shock_s() const { return s_type; }
   const std::vector<double> &p_floor() const { return pfloor_type; }
   const std::vector<CSPH::Gas> &gas_type() const { return gas_type_; }
@@ -71,7 +72,7 @@ class FixCSPH : public Fix {
   char *id_state;    // internal fix property/atom
   int irho, ie, ip, ic, idrho, ide, iacc, iepred;
   double cfl, fcfl, vcfl, dtmax, dtmin, dt_collapse;
-  bool adaptive, summation_flag, energy_flag;
+  bool adaptive, summation_flag, energy_flag, riemann_density;
   int nmax_eval;
   double *rho_p, *e_p, **vp;
   int nmax_fpair;

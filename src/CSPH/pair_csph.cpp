@@ -223,10 +223,11 @@ void PairCSPH::grow_grad()
 
 PairCSPH::Loop PairCSPH::select_loop(bool energy) const
 {
-#define CSPH_E(R, S, K)                                                           \
-  (eta > 0.0 ? (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | F_HVAR>               \
-                       : &PairCSPH::eval<R, S, K, F_HVAR>)                         \
-             : (energy ? &PairCSPH::eval<R, S, K, F_ENERGY> : &PairCSPH::eval<R, S, K, 0>))
+#define CSPH_F(R, S, K, D)                                                           \
+  (eta > 0.0 ? (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | F_HVAR | D>              \
+                       : &PairCSPH::eval<R, S, K, F_HVAR | D>)                        \
+             : (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | D> : &PairCSPH::eval<R, S, K, D>))
+#define CSPH_E(R, S, K) (dri ? CSPH_F(R, S, K, F_DRIEMANN) : CSPH_F(R, S, K, 0))
 #define CSPH_K(R, S)                                                         \
   (kernel == WENDLAND_C2 ? CSPH_E(R, S, WENDLAND_C2)                         \
                          : (kernel == WENDLAND_C4 ? CSPH_E(R, S, WENDLAND_C4) \
@@ -236,6 +237,7 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
        : solver == IMPEDANCE ? CSPH_K(R, IMPEDANCE)            \
        : solver == HLLC      ? CSPH_K(R, HLLC)                 \
                              : CSPH_K(R, EXACT))
+  const bool dri = hub->density_riemann();
   const int recon = (order == 1) ? FIRST : limiter;
   if (recon == FIRST) return CSPH_S(FIRST);
   if (recon == MINMOD) return CSPH_S(MINMOD);
@@ -243,6 +245,7 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
 #undef CSPH_S
 #undef CSPH_K
 #undef CSPH_E
+#undef CSPH_F
 }
 
 void PairCSPH::compute(int eflag, int vflag)
@@ -546,13 +549,16 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       fxi -= fp * ex;
       fyi -= fp * ey;
       fzi -= fp * ez;
-      drhoi += w * rhoi * rhoi * mj * (ui - us);
+      // volume rate: the pair-mean normal velocity (default; the Riemann u* there adds a
+      // pressure-Laplacian term that decompresses shocked matter), or u* (density riemann)
+      const double uc = (FLAGS & F_DRIEMANN) ? us : 0.5 * (ui + uj);
+      drhoi += w * rhoi * rhoi * mj * (ui - uc);
       if (FLAGS & F_ENERGY) dei -= w * mj * ps * us;
       if (newton || j < nlocal) {
         f[j][0] += fp * ex;
         f[j][1] += fp * ey;
         f[j][2] += fp * ez;
-        rates[j][0] += w * rhoj * rhoj * mi * (us - uj);
+        rates[j][0] += w * rhoj * rhoj * mi * (uc - uj);
         if (FLAGS & F_ENERGY) rates[j][1] += w * mi * ps * us;
       }
     }
@@ -603,6 +609,7 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
   const double *pfloor = hub->p_floor().data();
   const Gas *gas = hub->gas_type().data();
   const bool hvar = eta > 0.0;
+  const bool dri = hub->density_riemann();
 
   // one mirror problem: particle a (gets the terms) and the image of b
   auto image = [&](int a, int b, const Wall &w) {
@@ -637,7 +644,8 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
     f[a][0] -= fp * ex;
     f[a][1] -= fp * ey;
     f[a][2] -= fp * ez;
-    rates[a][0] += w2 * rho[a] * rho[a] * mb * (ua - us);
+    const double uc = dri ? us : 0.5 * (ua + ub);
+    rates[a][0] += w2 * rho[a] * rho[a] * mb * (ua - uc);
     if (FLAGS & F_ENERGY) rates[a][1] -= w2 * mb * ps * us;
   };
 

@@ -91,8 +91,9 @@ class PairCSPH : public Pair {
   using WallLoop = void (PairCSPH::*)();
   WallLoop select_wall_loop(bool energy) const;
   void grow_grad();
-  // FLAGS: bit 0 = energy equation, bit 1 = per-particle smoothing length
-  enum { F_ENERGY = 1, F_HVAR = 2 };
+  // FLAGS: bit 0 = energy equation, bit 1 = per-particle smoothing length,
+  // bit 2 = density rate with the Riemann u* (fix csph density riemann) instead of the pair mean
+  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4 };
   template <int RECON, int SOLVER, int KERNEL, int FLAGS> void eval();
   template <int KERNEL> void density_sum();
   template <int KERNEL, int HVAR> void gradients();

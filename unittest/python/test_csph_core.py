@@ -276,16 +276,22 @@ def sod_l1(path, t):
     return (np.mean(np.abs(rho[m] - er)), np.mean(np.abs(vx[m] - eu)), np.mean(np.abs(p[m] - ep)))
 
 
-# measured at dx = 0.005 (0.0025): fixed h = 1.6 dx order 1 0.029 (0.030), order 2 hllc/vanleer
-# 0.027 (0.026); h adaptive 1.6 (cap 3 dx): order 1 0.024 (0.022), order 2 hllc/vanleer 0.0071 (0.0070)
-@pytest.mark.parametrize("pair,h,tol", [("solver acoustic order 1", 1.6, 0.035),
-                                        ("solver hllc order 2 limiter vanleer", 1.6, 0.032),
-                                        ("solver acoustic order 1 h adaptive 1.6", 3.0, 0.028),
-                                        ("solver hllc order 2 limiter vanleer h adaptive 1.6", 3.0, 0.009)])
-def test_sod_strip(run, tmp_path, pair, h, tol):
+# L1(rho) measured at dx = 0.005 (density continuity = pair-mean velocity / density riemann):
+# fixed h = 1.6 dx, o1 acoustic 0.029 / 0.029, o2 hllc vanleer 0.024 / 0.027; h adaptive 1.6
+# (cap 3 dx): o1 acoustic 0.017 / 0.024, o2 hllc vanleer 0.0124 / 0.0069. Tolerances ~1.2x.
+@pytest.mark.parametrize("pair,h,tol,density", [
+    ("solver acoustic order 1", 1.6, 0.035, "continuity"),
+    ("solver hllc order 2 limiter vanleer", 1.6, 0.029, "continuity"),
+    ("solver acoustic order 1 h adaptive 1.6", 3.0, 0.021, "continuity"),
+    ("solver hllc order 2 limiter vanleer h adaptive 1.6", 3.0, 0.015, "continuity"),
+    ("solver hllc order 2 limiter vanleer h adaptive 1.6", 3.0, 0.0085, "riemann"),
+    ("solver hllc order 2 limiter vanleer", 1.6, 0.034, "summation")])
+def test_sod_strip(run, tmp_path, pair, h, tol, density):
     """2-D Sod strip to t = 0.2: L1(rho) on [0,1] against the exact solution; closed system
     (free ends) so mass, momentum and energy are conserved too."""
-    res = run(sod_input(pair=pair, h=h), cwd=tmp_path)
+    res = run(sod_input(pair=pair, h=h).replace("fix hub all csph cfl 0.3",
+                                                f"fix hub all csph cfl 0.3 density {density}"),
+              cwd=tmp_path)
     assert_ok(res)
     c = cols(res)    # the run 0 after the halt: the final state
     t = c["Time"][-1]
@@ -296,3 +302,64 @@ def test_sod_strip(run, tmp_path, pair, h, tol):
     assert np.all(c["c_tot[1]"] == c["c_tot[1]"][0])
     assert abs(c["c_tot[7]"][-1] - c["c_tot[7]"][0]) < 1e-12 * c["c_tot[7]"][0]
     assert np.max(np.abs(c["c_tot[2]"])) < 1e-13 * c["c_tot[1]"][0]
+
+
+def collision_input(density, pair="solver acoustic order 1", dx=0.005, h=1.6):
+    """Symmetric collision (1, +1, 1) | (1, -1, 1), gamma 1.4, 2-D strip, t = 0.2."""
+    return f"""
+units lj
+dimension 2
+atom_style atomic
+boundary s p p
+variable dx equal {dx}
+lattice sq $(1.0/v_dx^2) origin 0.5 0.5 0.0
+region box block -0.5 1.5 0 $(10*v_dx) -0.5 0.5 units box
+create_box 1 box
+create_atoms 1 box
+mass 1 $(v_dx^2)
+fix hub all csph density {density}
+set type 1 d_csph_rho 1.0
+set type 1 d_csph_e 2.5
+variable vx atom 1.0-2.0*(x>0.5)
+velocity all set v_vx 0 0 units box
+fix eos all csph/eos 1 ideal/gas 1.4
+pair_style csph {pair}
+pair_coeff * * $({h}*v_dx)
+neighbor $(0.5*v_dx) bin
+neigh_modify every 1 delay 0 check yes
+variable t equal time
+fix stop all halt 1 v_t >= 0.2 error continue
+thermo 100
+run 100000
+run 0 post no
+write_dump all custom coll.txt x vx d_csph_rho d_csph_p modify sort id
+"""
+
+
+def collision_plateau(path):
+    d = np.loadtxt(path, skiprows=9)
+    m = (np.abs(d[:, 0] - 0.5) > 0.03) & (np.abs(d[:, 0] - 0.5) < 0.12)   # off the centre (wall heating)
+    return np.mean(d[m, 2]), np.mean(d[m, 3])
+
+
+# exact two-shock state: rho* = 2.079, p* = 2.927 (csph_vd3.riemann_exact)
+@pytest.mark.parametrize("density", ["continuity", "summation"])
+def test_symmetric_collision_plateau(run, tmp_path, density):
+    from csph_vd3.riemann_exact import State, star_densities, star_state
+    left, right = State(1.0, 1.0, 1.0), State(1.0, -1.0, 1.0)
+    p_star = star_state(left, right, 1.4)[0]
+    rho_star = star_densities(left, right, 1.4)[0]
+    res = run(collision_input(density), cwd=tmp_path)
+    assert_ok(res)
+    rho, p = collision_plateau(tmp_path / "coll.txt")
+    assert rho == pytest.approx(rho_star, rel=0.02), rho
+    assert p == pytest.approx(p_star, rel=0.02), p
+
+
+def test_symmetric_collision_riemann_density_bias(run, tmp_path):
+    """`density riemann` (the slides' form, Riemann u* in the density rate) decompresses shocked
+    matter: plateau rho ~1.8 instead of 2.079 (measured; this test shows when that changes)."""
+    res = run(collision_input("riemann"), cwd=tmp_path)
+    assert_ok(res)
+    rho, p = collision_plateau(tmp_path / "coll.txt")
+    assert 1.65 < rho < 1.95, rho
