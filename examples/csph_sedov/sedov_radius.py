@@ -17,10 +17,16 @@ edges = np.linspace(0.0, 0.45, 91)
 mid = 0.5 * (edges[1:] + edges[:-1])
 prof = np.array([rho[(r >= a) & (r < b)].mean() if np.any((r >= a) & (r < b)) else 0.0
                  for a, b in zip(edges[:-1], edges[1:])])
-rpeak = mid[np.argmax(prof)]
-print("t = %.3f: exact R = %.4f, CSPH density peak at r = %.4f (%.1f%%), peak density %.3f "
-      "(strong-shock jump %.1f)" % (t, R, rpeak, 100 * (rpeak - R) / R, prof.max(),
-                                   (gamma + 1) / (gamma - 1)))
+k = int(np.argmax(prof))
+rpeak = mid[k]
+# shock front: where the binned density falls to half-way between peak and background (outside)
+half = 0.5 * (prof[k] + rho0)
+kf = k + int(np.argmax(prof[k:] < half))
+rfront = mid[kf - 1] + (mid[kf] - mid[kf - 1]) * (prof[kf - 1] - half) / (prof[kf - 1] - prof[kf])
+print("t = %.3f: exact R = %.4f; CSPH front (half height) r = %.4f (%+.1f%%), density peak at "
+      "r = %.4f (%+.1f%%), peak density %.3f (strong-shock jump %.1f)"
+      % (t, R, rfront, 100 * (rfront - R) / R, rpeak, 100 * (rpeak - R) / R, prof.max(),
+         (gamma + 1) / (gamma - 1)))
 
 import matplotlib
 matplotlib.use("Agg")
