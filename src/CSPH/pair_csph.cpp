@@ -549,9 +549,17 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       fxi -= fp * ex;
       fyi -= fp * ey;
       fzi -= fp * ez;
-      // volume rate: the pair-mean normal velocity (default; the Riemann u* there adds a
-      // pressure-Laplacian term that decompresses shocked matter), or u* (density riemann)
-      const double uc = (FLAGS & F_DRIEMANN) ? us : 0.5 * (ui + uj);
+      // volume rate: the impedance-weighted mean normal velocity (default: u* without its
+      // pressure term (P_i - P_j)/(Z_i + Z_j), a pressure Laplacian that decompresses shocked
+      // matter; equal impedances give the pair mean, at a dense-light interface the dense side's
+      // velocity), or u* itself (density riemann)
+      double uc;
+      if constexpr ((FLAGS & F_DRIEMANN) != 0) {
+        uc = us;
+      } else {
+        const double zi = rhoi * ci, zj = rhoj * cj;
+        uc = (zi * ui + zj * uj) / (zi + zj + DBL_MIN);
+      }
       drhoi += w * rhoi * rhoi * mj * (ui - uc);
       if (FLAGS & F_ENERGY) dei -= w * mj * ps * us;
       if (newton || j < nlocal) {
@@ -644,7 +652,8 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
     f[a][0] -= fp * ex;
     f[a][1] -= fp * ey;
     f[a][2] -= fp * ez;
-    const double uc = dri ? us : 0.5 * (ua + ub);
+    const double za = rho[a] * c[a], zb = rho[b] * c[b];
+    const double uc = dri ? us : (za * ua + zb * ub) / (za + zb + DBL_MIN);
     rates[a][0] += w2 * rho[a] * rho[a] * mb * (ua - uc);
     if (FLAGS & F_ENERGY) rates[a][1] -= w2 * mb * ps * us;
   };

@@ -276,14 +276,14 @@ def sod_l1(path, t):
     return (np.mean(np.abs(rho[m] - er)), np.mean(np.abs(vx[m] - eu)), np.mean(np.abs(p[m] - ep)))
 
 
-# L1(rho) measured at dx = 0.005 (density continuity = pair-mean velocity / density riemann):
-# fixed h = 1.6 dx, o1 acoustic 0.029 / 0.029, o2 hllc vanleer 0.024 / 0.027; h adaptive 1.6
-# (cap 3 dx): o1 acoustic 0.017 / 0.024, o2 hllc vanleer 0.0124 / 0.0069. Tolerances ~1.2x.
+# L1(rho) measured at dx = 0.005 (density continuity = impedance-weighted mean velocity / density
+# riemann): fixed h = 1.6 dx, o1 acoustic 0.031 / 0.029, o2 hllc vanleer 0.030 / 0.027; h adaptive
+# 1.6 (cap 3 dx): o1 acoustic 0.018 / 0.024, o2 hllc vanleer 0.0133 / 0.0069. Tolerances ~1.2x.
 @pytest.mark.parametrize("pair,h,tol,density", [
-    ("solver acoustic order 1", 1.6, 0.035, "continuity"),
-    ("solver hllc order 2 limiter vanleer", 1.6, 0.029, "continuity"),
+    ("solver acoustic order 1", 1.6, 0.037, "continuity"),
+    ("solver hllc order 2 limiter vanleer", 1.6, 0.036, "continuity"),
     ("solver acoustic order 1 h adaptive 1.6", 3.0, 0.021, "continuity"),
-    ("solver hllc order 2 limiter vanleer h adaptive 1.6", 3.0, 0.015, "continuity"),
+    ("solver hllc order 2 limiter vanleer h adaptive 1.6", 3.0, 0.016, "continuity"),
     ("solver hllc order 2 limiter vanleer h adaptive 1.6", 3.0, 0.0085, "riemann"),
     ("solver hllc order 2 limiter vanleer", 1.6, 0.034, "summation")])
 def test_sod_strip(run, tmp_path, pair, h, tol, density):
@@ -342,7 +342,8 @@ def collision_plateau(path):
     return np.mean(d[m, 2]), np.mean(d[m, 3])
 
 
-# exact two-shock state: rho* = 2.079, p* = 2.927 (csph_vd3.riemann_exact)
+# exact two-shock state: rho* = 2.079, p* = 2.927 (csph_vd3.riemann_exact); measured
+# continuity 2.064 / 2.905, summation 2.080 / 2.926, riemann 1.764 / 2.458
 @pytest.mark.parametrize("density", ["continuity", "summation"])
 def test_symmetric_collision_plateau(run, tmp_path, density):
     from csph_vd3.riemann_exact import State, star_densities, star_state
