@@ -35,6 +35,8 @@ CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
     CommTiled(lmp, oldcomm), images(1), slab(-1), time_cells(0.0), nmigrated(0), nlinks(0), cutlinks(-1.0),
     nswap_vd3(0)
 {
+  natoms_seen = -1;
+  maxtag_seen = 0;
   prevlayout = oldcomm->layout;
   if (auto *old = dynamic_cast<CommVD3 *>(oldcomm)) prevlayout = old->prevlayout;
   layout = Comm::LAYOUT_TILED;
@@ -451,6 +453,25 @@ void CommVD3::exchange()
     atom->nlocal = nlocal;
   }
 
+  // atoms created since the last exchange (create_atoms, fix deposit, read_data add decide
+  // ownership by a sub-box test, and bounding boxes of cells overlap): only the owner keeps
+  // them. They are the atoms with IDs above the largest ID of the last exchange.
+  const bool added = atom->natoms != natoms_seen;
+  if (added && natoms_seen >= 0) {
+    if (!atom->tag_enable)
+      error->all(FLERR, "Atoms were added under vd3 without atom IDs: cannot find duplicates");
+    tagint *tag = atom->tag;
+    int i = 0;
+    while (i < nlocal) {
+      if (tag[i] > maxtag_seen && owner(x[i]) != me) {
+        avec->copy(nlocal - 1, i, 1);
+        nlocal--;
+      } else
+        i++;
+    }
+    atom->nlocal = nlocal;
+  }
+
   procassign.resize(std::max(nlocal, 1));
   nmigrated = 0;
   for (int i = 0; i < nlocal; i++) {
@@ -458,6 +479,16 @@ void CommVD3::exchange()
     if (procassign[i] != me) nmigrated++;
   }
   irregular->migrate_atoms(1, 1, procassign.data());
+
+  if (added) {
+    bigint n = atom->nlocal;
+    MPI_Allreduce(&n, &atom->natoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    tagint maxtag = 0;
+    if (atom->tag_enable)
+      for (int i = 0; i < atom->nlocal; i++) maxtag = std::max(maxtag, atom->tag[i]);
+    MPI_Allreduce(&maxtag, &maxtag_seen, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    natoms_seen = atom->natoms;
+  }
 
   if (atom->firstgroupname) atom->first_reorder();
 }

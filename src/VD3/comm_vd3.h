@@ -104,6 +104,8 @@ class CommVD3 : public CommTiled {
   template <class Pack, class Unpack> void aggregate_reverse(Pack, Unpack, int);
   void make_groups();
 
+  bigint natoms_seen;    // atom count and largest atom ID after the last exchange
+  tagint maxtag_seen;
   std::vector<int> boundary;    // owned atoms within the ghost cutoff of my cell's faces
   std::vector<int> procassign;
   class Irregular *irregular;
