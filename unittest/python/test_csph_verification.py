@@ -149,21 +149,21 @@ def test_tin_onto_rigid_wall_930(meth, tmp_path):
     """Tin at 930 m/s onto a rigid wall (mirror-symmetric impact), 100 particles/mm, continuity
     density (summation halves rho at the free ends and leaves the Mie-Grueneisen domain):
     runs to the end; shocked pressure and density against the Hugoniot (27.09 GPa, 9501
-    kg/m^3).  Measured at 100/mm: P 25.7 (o1) / 26.1 (o2) GPa, 5 % / 3.6 % low (the plateau
-    mean includes the wall-heating particles next to x = 0), converging to 3 % at 400/mm;
-    tolerance 8 %, rho 3 %."""
+    kg/m^3).  Measured at 100/mm with the pair-mean continuity (plugin 23:25): P 26.96 (o1) /
+    26.83 (o2) GPa, 0.5 % / 1.0 % low; rho 9461 / 9470, 0.4 % / 0.3 % low (the former u*
+    continuity was 5 % / 1.7 % low).  Tolerances 3 % and 1.5 %."""
     m = run_case("tin_wall", meth, 100, cwd=tmp_path)
     _physical(m, solid=True)
-    assert abs(m.extra["P_plateau"] / m.extra["P_exact"] - 1.0) < 0.08, m.extra
-    assert abs(m.extra["rho_plateau"] / m.extra["rho_exact"] - 1.0) < 0.03, m.extra
-    assert m.l1["rho"] < 0.03, m.l1  # normalised by rho0; measured 0.015 (o1), 0.0085 (o2)
+    assert abs(m.extra["P_plateau"] / m.extra["P_exact"] - 1.0) < 0.03, m.extra
+    assert abs(m.extra["rho_plateau"] / m.extra["rho_exact"] - 1.0) < 0.015, m.extra
+    assert m.l1["rho"] < 0.012, m.l1  # normalised by rho0; measured 0.0078 (o1), 0.0054 (o2)
 
 
 def test_tin_onto_lammps_wall_reflect_930(tmp_path):
     """The same impact on a real wall: LAMMPS's fix wall/reflect at x = 0 (particles that cross
-    it have their normal velocity reversed; no wall particles).  Runs to the end, and the
-    shocked state matches the mirror set-up: measured P = 25.8 GPa (mirror 25.7), rho 9316
-    (mirror 9341) at 100/mm; same 8 % / 3 % tolerances."""
+    it have their normal velocity reversed; no wall particles).  Runs to the end; measured at
+    100/mm: P = 26.10 GPa (3.7 % low; mirror 26.96), rho 9361 (1.5 % low): the reflected
+    particles next to the wall see a free-surface-like neighbourhood.  Tolerances 8 % / 3 %."""
     m = run_case("tin_wall_reflect", "csph-o1-acoustic-cont", 100, cwd=tmp_path)
     _physical(m, solid=True)
     assert abs(m.extra["P_plateau"] / m.extra["P_exact"] - 1.0) < 0.08, m.extra
@@ -174,12 +174,13 @@ def test_tin_onto_lammps_wall_reflect_930(tmp_path):
 def test_tin_air_interface(tmp_path):
     """A 27 GPa shock in tin crosses a tin-air interface (density ratio 6075): the run stays
     physical, the interface moves at the free-surface velocity (~2 up = 1860 m/s, acoustic
-    estimate; measured 1867 m/s), and the air ahead is compressed, not penetrated by tin
-    beyond one spacing row pair (measured: 8 mixed particles of 1200)."""
+    estimate; measured 1892 m/s, 1.7 % above), and the air ahead is compressed, not penetrated
+    by tin beyond a few spacings (measured: 16 mixed particles of 1200; 8 with the former
+    continuity form); bounds 3 % and 24."""
     m = run_case("tin_air", "csph-o1-acoustic-cont", 100, cwd=tmp_path)
     assert m.l1["u_fs"] < 0.03, m.extra
     assert m.extra["air_rho_min"] > 0 and m.extra["air_p_max"] > 1e5, m.extra
-    assert m.extra["mixed_particles"] <= 16, m.extra
+    assert m.extra["mixed_particles"] <= 24, m.extra
 
 
 def test_dense_gas_into_vacuum(tmp_path):
