@@ -23,8 +23,11 @@ T_END = 20.0     # the example runs 400 steps of 0.05
 X0 = 0.5         # the interface lies between the lattice planes x = 0 and x = 1
 WINDOW = (-50.0, 50.0)  # the range of the example's own exact_solution.dat; all waves stay inside
 LEFT, RIGHT = rx.State(1.0, 0.0, 1.0), rx.State(0.25, 0.0, 0.25)
-DEFAULT_CSPH = "csph-o1-acoustic"
-DEFAULT_RESOLUTION = 2
+# second order, HLLC, van Leer, summation density (csph_vd3.cases naming), at the example's own
+# resolution: measured at 23:45 it reaches LAMMPS SPH's error on the strip (0.0116 vs 0.0119);
+# the continuity variants were 0.0205 (-cont) and 0.0178 (-hadapt), density riemann 0.0105
+DEFAULT_CSPH = "csph-o2-hllc-vanleer"
+DEFAULT_RESOLUTION = 1
 
 
 def exact(x, t=T_END):
@@ -64,11 +67,12 @@ def run_lammps_sph(workdir: Path, example="shock3d.lmp", screen=True) -> dict:
             "p": p, "volume": mass / rho, "wall": wall, "natoms": n, "steps": int(steps)}
 
 
-def run_strip(method: str, resolution: int, workdir: Path) -> dict:
+def run_strip(method: str, resolution: int, workdir: Path, support=None) -> dict:
     """`method` (a csph_vd3.cases method: CSPH variant or lammps-sph) on the example's initial
-    data as a 2-D strip; resolution = particles per unit length (1 = the example's lattice)."""
+    data as a 2-D strip; resolution = particles per unit length (1 = the example's lattice);
+    support = kernel support in spacings (None: the cases' default)."""
     from csph_vd3.cases import shock_tube
-    m = shock_tube(resolution=resolution, method=method, case="lammps_tube", cwd=workdir)
+    m = shock_tube(resolution=resolution, method=method, case="lammps_tube", cwd=workdir, support=support)
     pr = m.profile
     name = "CSPH " + method[5:] if method.startswith("csph-") else "LAMMPS SPH"
     return {"method": f"{name}, 2-D strip, {resolution}/unit", "x": pr["x"], "rho": pr["rho"], "u": pr["u"],
@@ -112,7 +116,8 @@ def main(argv=None):
                                   exact, WINDOW, results[0]["volume"])
     if not args.no_csph:
         # LAMMPS SPH on the very strip CSPH runs on, so that the comparison is like for like
-        results.append(run_strip("lammps-sph", 1, args.out / "lammps_sph_strip"))
+        # with the shipped example's support of 4 spacings, its most accurate setting there
+        results.append(run_strip("lammps-sph", 1, args.out / "lammps_sph_strip", support=4.0))
         print(f"\n--- CSPH ({args.csph}, {args.resolution} particles per unit length) ---", flush=True)
         results.append(run_strip(args.csph, args.resolution, args.out / "csph"))
     png = args.out / "shock_tube.png"
