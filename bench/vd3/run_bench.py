@@ -104,13 +104,19 @@ def extra_vd3(problem, method, nprocs, nchunk, chunk, tmp):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--methods", nargs="+", choices=METHODS, default=METHODS,
+                    help="rerun only these; the others are kept from results.json")
     args = ap.parse_args()
     nchunk, chunk = (3, 200) if args.quick else (10, 300)
     tmp = Path("/tmp/vd3_bench_runs")
     OUT.mkdir(parents=True, exist_ok=True)
     data = {"nchunk": nchunk, "chunk": chunk, "runs": {}}
+    if args.methods != METHODS:
+        old = json.loads((OUT / "results.json").read_text())
+        assert (old["nchunk"], old["chunk"]) == (nchunk, chunk), "kept runs have other lengths"
+        data = old
     for problem in PROBLEMS:
-        for method in METHODS:
+        for method in args.methods:
             key = f"{problem}/{method}"
             rec = one(problem, method, 8, nchunk, chunk, True, tmp)
             if method.startswith("vd3"):
@@ -153,7 +159,7 @@ def report(data):
              "(all migration, rebalancing and ordinary exchange). Loop times on 8 oversubscribed "
              "ranks are not performance numbers; the 2-rank column is wall time on 2 real cores.",
              "", "Regenerate: `LAMMPS_PLUGIN_PATH=<plugins> build/venv/bin/python "
-             "bench/vd3/run_bench.py`", ""]
+             "bench/vd3/run_bench.py` (`--methods vd3flow vd3bal` reruns only those).", ""]
     for problem in PROBLEMS:
         lines += [f"## {problem}", "",
                   "| method | imbalance mean / final | ghost max (mean over run) | moved per 100 steps "

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 
 using namespace LAMMPS_NS;
 
@@ -37,6 +38,7 @@ CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
 {
   natoms_seen = -1;
   maxtag_seen = 0;
+  warned_origin = 0;
   prevlayout = oldcomm->layout;
   if (auto *old = dynamic_cast<CommVD3 *>(oldcomm)) prevlayout = old->prevlayout;
   layout = Comm::LAYOUT_TILED;
@@ -96,7 +98,17 @@ void CommVD3::set_vbox()
     vbox.periodic[k] = domain->periodicity[k];
   }
   if (vbox.dimension == 2) vbox.periodic[2] = 0;
-  for (int k = 0; k < 3; k++) vbox.images[k] = vbox.periodic[k] && images;
+  // cells wrap around periodic faces where the unwrapping is exact (see unwrap())
+  for (int k = 0; k < 3; k++) {
+    const bool exact = vbox.lo[k] == 0.0;
+    vbox.images[k] = vbox.periodic[k] && images && exact;
+    if (vbox.periodic[k] && images && !exact && !warned_origin && update->whichflag == 0) {
+      warned_origin = 1;
+      if (me == 0)
+        error->warning(FLERR, "vd3: the box starts at {} along {}, not at 0: cells end at the "
+                       "box faces there (as with vd3 images no)", vbox.lo[k], "xyz"[k]);
+    }
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -128,9 +140,24 @@ void CommVD3::rebuild()
 
   VD3::compute_cell(vbox, nprocs, gen.data(), wgt.data(), me, mycell);
 
+  // home image of every generator: the one in [L/2, 3L/2), so that atoms are unwrapped
+  // into it by 0 or +L only (see unwrap())
+  home.assign(3 * nprocs, 0.0);
+  for (int i = 0; i < nprocs; i++)
+    for (int k = 0; k < 3; k++)
+      if (vbox.images[k] && genfrac[3 * i + k] < 0.5) home[3 * i + k] = vbox.prd[k];
+  VD3::Cell hcell = mycell;
+  for (int k = 0; k < 3; k++) {
+    const double h = home[3 * me + k];
+    hcell.g[k] += h;
+    hcell.bbox[k] += h;
+    hcell.bbox[3 + k] += h;
+    for (std::size_t v = k; v < hcell.verts.size(); v += 3) hcell.verts[v] += h;
+  }
+
   double pad = std::max(vbox.prd[0], std::max(vbox.prd[1], vbox.prd[2]));
   std::vector<double> mine;
-  VD3::cell_pieces(vbox, mycell, pad, mine);
+  VD3::cell_pieces(vbox, hcell, pad, mine);
 
   auto gather = [&](const std::vector<double> &local, std::vector<double> &all,
                     std::vector<int> &start) {
@@ -152,66 +179,84 @@ void CommVD3::rebuild()
   }
 
   // every rank's cell planes and vertices, for the ghost zones
-  std::vector<double> packed(mycell.g, mycell.g + 3);
+  std::vector<double> packed(hcell.g, hcell.g + 3);
   int nplane = 0;
-  for (const auto &f : mycell.faces)
+  for (const auto &f : hcell.faces)
     if (f.nbr >= 0) nplane++;
   packed.push_back(nplane);
-  packed.push_back(mycell.verts.size() / 3);
-  for (const auto &f : mycell.faces)
+  packed.push_back(hcell.verts.size() / 3);
+  for (const auto &f : hcell.faces)
     if (f.nbr >= 0) packed.insert(packed.end(), {f.n[0], f.n[1], f.n[2], f.d});
-  packed.insert(packed.end(), mycell.verts.begin(), mycell.verts.end());
+  packed.insert(packed.end(), hcell.verts.begin(), hcell.verts.end());
   gather(packed, allcells, cellstart);
 
-  // sub-box = bounding box of my pieces (Domain::set_local_box() reads mysplit)
+  // sub-box = bounding box of my cell's home image, which may lie partly or wholly beyond
+  // the box (atoms are stored unwrapped in it); mysplit gets its part inside the box
   for (int k = 0; k < 3; k++) {
-    double lo = 1.0, hi = 0.0;
-    for (int p = 0; p < npieces[me]; p++) {
-      lo = std::min(lo, (mine[VD3::PIECE * p + k] - vbox.lo[k]) / vbox.prd[k]);
-      hi = std::max(hi, (mine[VD3::PIECE * p + 3 + k] - vbox.lo[k]) / vbox.prd[k]);
+    double lo = genfrac[3 * me + k] + home[3 * me + k] / vbox.prd[k], hi = lo;
+    if (npieces[me]) {
+      lo = (mine[k] - vbox.lo[k]) / vbox.prd[k];
+      hi = (mine[3 + k] - vbox.lo[k]) / vbox.prd[k];
     }
-    if (npieces[me] == 0) lo = hi = genfrac[3 * me + k];
-    mysplit[k][0] = std::max(lo, 0.0);
-    mysplit[k][1] = std::min(hi, 1.0);
+    subfrac[k][0] = lo;
+    subfrac[k][1] = hi;
+    mysplit[k][0] = std::min(std::max(lo, 0.0), 1.0);
+    mysplit[k][1] = std::max(std::min(hi, 1.0), mysplit[k][0]);
   }
-  if (!domain->triclinic) domain->set_local_box();
+  set_subbox();
+}
+
+/* ----------------------------------------------------------------------
+   Domain::set_local_box() clips the sub-box to the box (domain.cpp:383-395); owned atoms
+   and neighbor bins need the whole cell
+------------------------------------------------------------------------- */
+
+void CommVD3::set_subbox()
+{
+  if (domain->triclinic) return;
+  domain->set_local_box();
+  // a cell crossing a face also spans the box up to the other face, so that create_atoms and
+  // fix deposit, which test the sub-box, create its wrapped part too (see exchange())
+  for (int k = 0; k < 3; k++)
+    if (vbox.images[k]) {
+      double lo = subfrac[k][0], hi = subfrac[k][1];
+      if (hi > 1.0) lo = std::min(lo, 0.0);
+      if (lo < 0.0) hi = std::max(hi, 1.0);
+      domain->sublo[k] = domain->boxlo[k] + domain->prd[k] * lo;
+      domain->subhi[k] = domain->boxlo[k] + domain->prd[k] * hi;
+    }
 }
 
 /* ---------------------------------------------------------------------- */
 
 int CommVD3::owner(const double *x) const
 {
-  const int k = VD3::nearest(vbox, nprocs, gen.data(), wgt.data(), x);
-  if (inpieces(k, x)) return k;
-
-  // x sits on a face between k and another cell (up to round-off), on the side of the box
-  // where k has no piece: give it to a tied generator that has a piece here
-  const double dk = VD3::powdist(vbox, x, gen.data() + 3 * k, wgt[k]);
-  double scale = 0.0;
-  for (int d = 0; d < 3; d++) scale = std::max(scale, vbox.prd[d] * vbox.prd[d]);
-  int best = k;
-  double dbest = 1.0e300;
-  for (int p = 0; p < nprocs; p++) {
-    if (p == k || !inpieces(p, x)) continue;
-    const double dp = VD3::powdist(vbox, x, gen.data() + 3 * p, wgt[p]);
-    if (dp - dk <= 1.0e-9 * scale && dp < dbest) {
-      dbest = dp;
-      best = p;
-    }
-  }
-  return best;
+  return VD3::nearest(vbox, nprocs, gen.data(), wgt.data(), x);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   x (inside the box) moved into the home image of cell k, by 0 or +L. Before that, in every
+   direction where cells wrap, x is rounded to c = fl(fl(x + L) - L), for which c + L is
+   exact (Sterbenz, box [0, L)). Every copy of an atom, stored or ghost, is then fl(c + mL)
+   for its image m, whatever rank computed it, and the neighbor bins of c + L are those of c
+   shifted by the bin count: coordinate ties between atoms (lattices) look the same on all
+   ranks, as the half neighbor lists with newton on need.
+------------------------------------------------------------------------- */
 
-bool CommVD3::inpieces(int p, const double *x) const
+void CommVD3::unwrap(int k, double *x, imageint &image) const
 {
-  const double *pc = allpieces.data() + VD3::PIECE * piecestart[p];
-  for (int t = 0; t < npieces[p]; t++, pc += VD3::PIECE)
-    if (x[0] >= pc[0] && x[0] <= pc[3] && x[1] >= pc[1] && x[1] <= pc[4] && x[2] >= pc[2] &&
-        x[2] <= pc[5])
-      return true;
-  return false;
+  const double *g = gen.data() + 3 * k, *h = home.data() + 3 * k;
+  imageint box[3] = {(image & IMGMASK), (image >> IMGBITS & IMGMASK), (image >> IMG2BITS)};
+  bool moved = false;
+  for (int d = 0; d < 3; d++) {
+    if (!vbox.images[d]) continue;
+    const double L = vbox.prd[d];
+    volatile double u = x[d] + L;
+    x[d] = u - L;
+    if (x[d] - (g[d] + h[d]) < -0.5 * L) x[d] = u, box[d]--, moved = true;
+  }
+  if (moved)
+    image = (box[0] & IMGMASK) | ((box[1] & IMGMASK) << IMGBITS) | ((box[2] & IMGMASK) << IMG2BITS);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -231,7 +276,9 @@ void CommVD3::build_links(double cut)
 {
   const double eps = SMALL * std::max(vbox.prd[0], std::max(vbox.prd[1], vbox.prd[2]));
   int lim[3];
-  for (int k = 0; k < 3; k++) lim[k] = vbox.periodic[k] ? 1 : 0;
+  // stored atoms lie within half a box length of their generator, so with cells wrapping
+  // around periodic faces a ghost can be two box lengths away from its owner
+  for (int k = 0; k < 3; k++) lim[k] = vbox.periodic[k] ? (vbox.images[k] ? 2 : 1) : 0;
 
   links.clear();
   std::vector<std::vector<int>> byproc(nprocs);
@@ -403,7 +450,7 @@ void CommVD3::setup()
   for (int k = 0; k < 3; k++)
     same = same && linkbox[k] == domain->boxlo[k] && linkbox[3 + k] == domain->boxhi[k];
   if (same) {
-    domain->set_local_box();
+    set_subbox();
     return;
   }
   const double t0 = platform::walltime();
@@ -453,33 +500,25 @@ void CommVD3::exchange()
     atom->nlocal = nlocal;
   }
 
-  // atoms created since the last exchange (create_atoms, fix deposit, read_data add decide
-  // ownership by a sub-box test, and bounding boxes of cells overlap): only the owner keeps
-  // them. They are the atoms with IDs above the largest ID of the last exchange.
+  // atoms created since the last exchange: create_atoms, fix deposit, read_data add decide
+  // ownership by a sub-box test, and bounding boxes of cells overlap (and cross faces), so
+  // an added atom may exist on several ranks. All copies go to the owner, which keeps one.
+  // Added atoms are those with IDs above the largest ID of the last exchange.
   const bool added = atom->natoms != natoms_seen;
-  if (added && natoms_seen >= 0) {
-    if (!atom->tag_enable)
-      error->all(FLERR, "Atoms were added under vd3 without atom IDs: cannot find duplicates");
-    tagint *tag = atom->tag;
-    int i = 0;
-    while (i < nlocal) {
-      if (tag[i] > maxtag_seen && owner(x[i]) != me) {
-        avec->copy(nlocal - 1, i, 1);
-        nlocal--;
-      } else
-        i++;
-    }
-    atom->nlocal = nlocal;
-  }
+  if (added && natoms_seen >= 0 && !atom->tag_enable)
+    error->all(FLERR, "Atoms were added under vd3 without atom IDs: cannot find duplicates");
 
   procassign.resize(std::max(nlocal, 1));
   nmigrated = 0;
+  imageint *image = atom->image;
   for (int i = 0; i < nlocal; i++) {
     procassign[i] = owner(x[i]);
+    unwrap(procassign[i], x[i], image[i]);
     if (procassign[i] != me) nmigrated++;
   }
   irregular->migrate_atoms(1, 1, procassign.data());
 
+  if (added && natoms_seen >= 0) remove_copies();
   if (added) {
     bigint n = atom->nlocal;
     MPI_Allreduce(&n, &atom->natoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
@@ -491,6 +530,49 @@ void CommVD3::exchange()
   }
 
   if (atom->firstgroupname) atom->first_reorder();
+}
+
+/* ---------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   added atoms at the same place (to round-off): keep the one with the lowest ID
+------------------------------------------------------------------------- */
+
+void CommVD3::remove_copies()
+{
+  // an added atom at the place (to round-off) of another atom is a copy: of an older atom
+  // (a periodic image created at the upper box face) or of an added one with a lower ID
+  double **x = atom->x;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  std::vector<int> order(nlocal);
+  for (int i = 0; i < nlocal; i++) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return x[a][0] < x[b][0] || (x[a][0] == x[b][0] && tag[a] < tag[b]);
+  });
+  double tol[3];
+  for (int k = 0; k < 3; k++) tol[k] = 1.0e-8 * vbox.prd[k];
+  std::vector<char> gone(nlocal, 0);
+  for (int a = 0; a < nlocal; a++) {
+    const int ia = order[a];
+    if (gone[ia]) continue;
+    for (int b = a + 1; b < nlocal && x[order[b]][0] - x[ia][0] <= tol[0]; b++) {
+      const int ib = order[b];
+      if (gone[ib] || std::fabs(x[ib][1] - x[ia][1]) > tol[1] ||
+          std::fabs(x[ib][2] - x[ia][2]) > tol[2])
+        continue;
+      // drop the added one; of two added ones, the higher ID
+      const int drop = (tag[ia] > maxtag_seen && tag[ia] > tag[ib]) ? ia : ib;
+      if (tag[drop] <= maxtag_seen) continue;    // two older atoms: not ours to judge
+      gone[drop] = 1;
+      if (drop == ia) break;
+    }
+  }
+  for (int i = nlocal - 1; i >= 0; i--)
+    if (gone[i]) {
+      atom->avec->copy(atom->nlocal - 1, i, 1);
+      atom->nlocal--;
+    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -524,10 +606,10 @@ void CommVD3::borders()
     }
     double y[3] = {x[i][0] - mycell.g[0], x[i][1] - mycell.g[1], x[i][2] - mycell.g[2]};
     VD3::minimg(vbox, y);
-    // atoms are stored wrapped into the box: a ball crossing a periodic face needs ghosts too
+    // with cells ending at periodic faces, a ball crossing such a face needs ghosts too
     double depth = 1.0e300;
     for (int k = 0; k < 3; k++)
-      if (vbox.periodic[k])
+      if (vbox.periodic[k] && !vbox.images[k])
         depth = std::min(depth, std::min(x[i][k] - vbox.lo[k], vbox.hi[k] - x[i][k]));
     for (const auto &f : mycell.faces) {
       if (f.nbr < 0) continue;

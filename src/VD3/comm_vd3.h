@@ -5,7 +5,9 @@
 ------------------------------------------------------------------------- */
 
 // Voronoi domain decomposition: rank k owns the atoms nearest (power distance, periodic
-// images) to generator k. Installed by the vd3 command; moved by fix vd3/balance.
+// images) to generator k, stored unwrapped in the image of its cell around the generator
+// (a cell crossing a periodic face stays whole). Installed by the vd3 command; moved by fix
+// vd3/balance.
 // Reuses CommTiled's forward/reverse comm, which only walk the swap lists built here:
 // every ghost is sent directly by its owner, so each (destination, periodic shift) link is
 // one message; all messages to other ranks travel in swap 0.
@@ -57,7 +59,7 @@ class CommVD3 : public CommTiled {
   void rebuild();               // cells, sub-box, from the current generators and box
   void migrate();               // send every owned atom to its owner now (any distance)
   int owner(const double *x) const;
-  bool inpieces(int, const double *) const;
+  void unwrap(int k, double *x, imageint &image) const;    // into the image of cell k
 
   std::string cell_text() const;
   void check_styles();    // refuse styles that need brick comm or read the RCB split    // this rank's cell geometry, one block of text
@@ -110,7 +112,12 @@ class CommVD3 : public CommTiled {
   std::vector<int> procassign;
   class Irregular *irregular;
 
+  int warned_origin;
+  std::vector<double> home;         // shift of every generator's home image (0 or L)
+  double subfrac[3][2];             // my cell's bounding box in box fractions (unclipped)
+  void remove_copies();
   void set_vbox();
+  void set_subbox();
   void build_links(double);
 };
 

@@ -132,42 +132,26 @@ void VD3::compute_cell(const Box &b, int ngen, const double *gen, const double *
 
 void VD3::cell_pieces(const Box &b, const Cell &cell, double pad, std::vector<double> &boxes)
 {
+  // One piece: atoms are stored in the periodic image of their cell that holds its generator
+  // (CommVD3::exchange() unwraps them), so a cell crossing a periodic face stays whole.
   boxes.clear();
   if (cell.empty) return;
-  int lim[3];
-  for (int k = 0; k < 3; k++) lim[k] = b.images[k] ? 1 : 0;
-  for (int i = -lim[0]; i <= lim[0]; i++)
-    for (int j = -lim[1]; j <= lim[1]; j++)
-      for (int l = -lim[2]; l <= lim[2]; l++) {
-        const int t[3] = {i, j, l};
-        double p[6];
-        bool ok = true;
-        for (int k = 0; k < 3 && ok; k++) {
-          // grown by a round-off margin; a piece that exists only through that margin (a cell
-          // face on a periodic box face) is dropped: CommVD3::owner() gives atoms stored on
-          // such a face to the cell on their side
-          const double tol = 1.0e-10 * b.prd[k];
-          double lo = cell.bbox[k] + t[k] * b.prd[k] - tol;
-          double hi = cell.bbox[3 + k] + t[k] * b.prd[k] + tol;
-          if (b.images[k]) {
-            lo = std::max(lo, b.lo[k]);
-            hi = std::min(hi, b.hi[k]);
-            if (hi - lo <= 3.0 * tol) ok = false;
-          } else if (b.periodic[k]) {
-            // periodic box, cells ending at its faces: stored atoms are inside the box
-            lo = std::max(lo, b.lo[k]);
-            hi = std::min(hi, b.hi[k]);
-          } else {
-            // a wall side of the cell: atoms may sit on or slightly beyond it
-            if (lo <= b.lo[k] + 2.0 * tol) lo -= pad;
-            if (hi >= b.hi[k] - 2.0 * tol) hi += pad;
-          }
-          p[k] = lo;
-          p[3 + k] = hi;
-        }
-        if (ok) {
-          boxes.insert(boxes.end(), p, p + 6);
-          for (int k = 0; k < 3; k++) boxes.push_back(t[k]);
-        }
-      }
+  double p[PIECE] = {0.0};
+  for (int k = 0; k < 3; k++) {
+    // grown by a round-off margin for atoms on the faces
+    const double tol = 1.0e-10 * b.prd[k];
+    double lo = cell.bbox[k] - tol, hi = cell.bbox[3 + k] + tol;
+    if (!b.images[k] && b.periodic[k]) {
+      // periodic box, cells ending at its faces: stored atoms are inside the box
+      lo = std::max(lo, b.lo[k]);
+      hi = std::min(hi, b.hi[k]);
+    } else if (!b.periodic[k]) {
+      // a wall side of the cell: atoms may sit on or slightly beyond it
+      if (lo <= b.lo[k] + 2.0 * tol) lo -= pad;
+      if (hi >= b.hi[k] - 2.0 * tol) hi += pad;
+    }
+    p[k] = lo;
+    p[3 + k] = hi;
+  }
+  boxes.assign(p, p + PIECE);
 }

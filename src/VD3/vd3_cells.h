@@ -66,9 +66,9 @@ namespace VD3 {
   void compute_cell(const Box &b, int ngen, const double *gen, const double *w, int which,
                     Cell &cell);
 
-  // pieces of a cell inside the box: the cell and its periodic images clipped to the box, as
-  // PIECE doubles each: bounding box (lo xyz, hi xyz) and the image shift (3 integers);
-  // walls on non-periodic sides are pushed outwards by pad
+  // the piece of a cell that holds its atoms: bounding box (lo xyz, hi xyz) and an image
+  // shift (3 integers, always 0 now: atoms are stored unwrapped in their cell); walls on
+  // non-periodic sides are pushed outwards by pad
   static constexpr int PIECE = 9;
   void cell_pieces(const Box &b, const Cell &cell, double pad, std::vector<double> &boxes);
 

@@ -65,12 +65,11 @@ def test_ghosts_at_brick_centres_match_brick(run, tmp_path, dim, nprocs):
         (tb, mb, tv, mv)
 
 
-@pytest.mark.xfail(strict=True, reason="known: with 'images yes' a cell crossing a periodic face "
-                   "is stored in two pieces and its own atoms are ghosted across the face "
-                   "(about twice brick's ghosts)")
 @pytest.mark.parametrize("dim, nprocs", [(3, 4), (2, 8)])
 def test_ghosts_shifted_brick_cells_match_brick(run, tmp_path, dim, nprocs):
-    # the same brick cells, shifted so that some cross a periodic face
+    # the same brick cells, shifted so that some cross a periodic face: such a cell is stored
+    # whole (unwrapped), so its own atoms are not ghosted across the face. The fcc planes meet
+    # the shifted faces differently: within 10 % of brick (before: about twice brick).
     (tmp_path / "gens.txt").write_text(_generators(dim, GRID[dim, nprocs], (0.1, 0.07, 0.05)))
     brick = run(UNIFORM[dim] + "run 0\n", nprocs=nprocs, cwd=tmp_path)
     vd3 = run(UNIFORM[dim] + "vd3 init file gens.txt\nrun 0\n", nprocs=nprocs, cwd=tmp_path)
@@ -135,3 +134,17 @@ vd3
                                                     + "\nrun 0\n"), nprocs=2, cwd=tmp_path)
     assert not res.ok
     assert "Fix srd can only currently be used with comm_style brick" in res.stdout + res.stderr
+
+
+@pytest.mark.parametrize("origin, wraps", [("0 6 0 6 0 6", True), ("-3 3 -3 3 -3 3", False),
+                                           ("2 8 -1 5 0 6", False)])
+def test_box_origin(run, tmp_path, origin, wraps):
+    # cells wrap where the box starts at 0 (exact unwrapping), else end at the faces
+    from vd3_inputs import LJ_MELT
+    base = LJ_MELT.replace("region box block 0 6 0 6 0 6", f"region box block {origin}")
+    steps = THERMO + "thermo 50\nrun 200\n"
+    ref = run(base + steps, nprocs=4, cwd=tmp_path / "brick")
+    res = run(base + "vd3 init random 4821\n" + steps, nprocs=4, cwd=tmp_path / "vd3")
+    assert ref.ok and res.ok, res.stdout[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-8)
+    assert ("not at 0: cells end at the box faces" in res.stdout) != wraps
