@@ -17,11 +17,12 @@ from csph_vd3.runner import run_lammps
 
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "results"
-METHODS = ["brick", "rcb", "rcbtime", "vd3flow", "vd3bal", "vd3flowwall", "vd3balwall"]
+METHODS = ["brick", "rcb", "rcbtime", "vd3flow", "vd3bal", "vd3flowwall", "vd3balwall", "vd3iter"]
 LABEL = {"brick": "brick (static)", "rcb": "tiled + balance rcb (neigh)",
          "rcbtime": "tiled + balance rcb (time)", "vd3flow": "VD3 sigma=0 (flow only)",
          "vd3bal": "VD3 sigma=0.7 (count)", "vd3flowwall": "VD3 images no, sigma=0",
-         "vd3balwall": "VD3 images no, sigma=0.7 (count)"}
+         "vd3balwall": "VD3 images no, sigma=0.7 (count)",
+         "vd3iter": "VD3 sigma=0.7 (count), 5 iterations"}
 PROBLEMS = ["expand", "blast"]
 
 STAT = re.compile(r"^(Nlocal|Nghost):\s+(\S+) ave\s+(\S+) max\s+(\S+) min", re.M)

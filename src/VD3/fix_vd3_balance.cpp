@@ -28,7 +28,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), measure(COUNT), power(0), scale_distance(0), sigma(0.5), cap(0.25), gain(0.25), ivar(-1),
+    Fix(lmp, narg, arg), measure(COUNT), power(0), niter(1), scale_distance(0), sigma(0.5), cap(0.25), gain(0.25), ivar(-1),
     imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0),
     work_last(0.0), wall_last(0.0), pending(0), cellfp(nullptr)
 {
@@ -65,6 +65,10 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
       else error->all(FLERR, iarg + 1, "fix vd3/balance scale must be cutoff or distance");
     } else if (strcmp(arg[iarg], "power") == 0) {
       power = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "iterations") == 0) {
+      niter = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (niter < 1)
+        error->all(FLERR, iarg + 1, "fix vd3/balance iterations must be >= 1, not {}", niter);
     } else if (strcmp(arg[iarg], "cells") == 0) {
       cellfile = arg[iarg + 1];
     } else
@@ -278,6 +282,7 @@ void FixVD3Balance::rebalance()
   const int nprocs = comm->nprocs, me = comm->me;
 
   const double mine = local_load();
+  local_load_last = mine;
   std::vector<double> load(nprocs);
   MPI_Allgather(&mine, 1, MPI_DOUBLE, load.data(), 1, MPI_DOUBLE, world);
   double lsum = 0.0, lmax = 0.0;
@@ -334,6 +339,7 @@ void FixVD3Balance::rebalance()
     for (int k = 0; k < 3; k++) frac[3 * p + k] = all[4 * p + k];
     weights[p] = all[4 * p + 3] - wmin;    // only differences matter
   }
+  if (niter > 1 && !power) iterate(frac, weights);
   c->set_generators(frac, weights);
 
   pending = 1;
@@ -341,6 +347,75 @@ void FixVD3Balance::rebalance()
   double dt = platform::walltime() - t0, dtmax;
   MPI_Allreduce(&dt, &dtmax, 1, MPI_DOUBLE, MPI_MAX, world);
   cost += dtmax;
+}
+
+/* ---------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   further balancing moves of the generators alone, atoms staying where they are: the load
+   of a trial cell is estimated from the atoms it would own (per-atom weights: 1 for count,
+   the variable, else my measured load spread over my atoms)
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double> &weights)
+{
+  CommVD3 *c = vd3();
+  const int nprocs = comm->nprocs, me = comm->me, nlocal = atom->nlocal;
+  const VD3::Box &box = c->box();
+  double **x = atom->x;
+  const int *mask = atom->mask;
+
+  std::vector<double> wat(std::max(nlocal, 1), 0.0);
+  if (measure == VARIABLE) input->variable->compute_atom(ivar, igroup, wat.data(), 1, 0);
+  const double mine = (measure == COUNT || measure == VARIABLE) ? 0.0 : local_load_last;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) wat[i] = 0.0;
+    else if (measure == COUNT) wat[i] = 1.0;
+    else if (measure != VARIABLE) wat[i] = nlocal ? mine / nlocal : 0.0;
+  }
+
+  const double rc = neighbor->cutneighmax;
+  std::vector<double> gen(3 * nprocs), load(nprocs), part(nprocs), all(3 * nprocs);
+  VD3::Cell cell;
+  for (int it = 1; it < niter; it++) {
+    for (int p = 0; p < nprocs; p++)
+      for (int k = 0; k < 3; k++) {
+        double f = frac[3 * p + k];
+        if (box.periodic[k]) f -= std::floor(f);
+        else f = std::min(std::max(f, 1.0e-9), 1.0 - 1.0e-9);
+        if ((k == 2 && box.dimension == 2) || k == c->slab) f = 0.5;
+        frac[3 * p + k] = f;
+        gen[3 * p + k] = box.lo[k] + f * box.prd[k];
+      }
+    std::fill(part.begin(), part.end(), 0.0);
+    for (int i = 0; i < nlocal; i++)
+      part[VD3::nearest(box, nprocs, gen.data(), weights.data(), x[i])] += wat[i];
+    MPI_Allreduce(part.data(), load.data(), nprocs, MPI_DOUBLE, MPI_SUM, world);
+
+    VD3::compute_cell(box, nprocs, gen.data(), weights.data(), me, cell);
+    double dg[3] = {0.0, 0.0, 0.0};
+    for (const auto &f : cell.faces) {
+      if (f.nbr < 0 || f.nbr == me) continue;
+      double e[3], r = 0.0;
+      for (int k = 0; k < 3; k++) {
+        e[k] = f.img[k] - cell.g[k];
+        r += e[k] * e[k];
+      }
+      r = std::sqrt(r);
+      if (r <= 0.0) continue;
+      const double l2 = load[f.nbr] + load[me];
+      const double rel = l2 > 0.0 ? (load[f.nbr] - load[me]) / l2 : 0.0;
+      double step = gain * rel * (scale_distance ? r : rc);
+      step = std::max(-cap * r, std::min(cap * r, step));
+      for (int k = 0; k < 3; k++) dg[k] += step * e[k] / r;
+    }
+    if (box.dimension == 2) dg[2] = 0.0;
+    if (c->slab >= 0) dg[c->slab] = 0.0;
+    double mynew[3];
+    for (int k = 0; k < 3; k++) mynew[k] = (gen[3 * me + k] + sigma * dg[k] - box.lo[k]) / box.prd[k];
+    MPI_Allgather(mynew, 3, MPI_DOUBLE, all.data(), 3, MPI_DOUBLE, world);
+    frac = all;
+  }
 }
 
 /* ---------------------------------------------------------------------- */

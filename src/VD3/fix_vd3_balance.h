@@ -35,7 +35,8 @@ class FixVD3Balance : public Fix {
 
  private:
   enum { COUNT, PAIRS, TIME, VARIABLE };
-  int nevery, measure, power, scale_distance;
+  int nevery, measure, power, scale_distance, niter;
+  double local_load_last;
   double sigma, cap, gain;
   std::string varname, cellfile;
   int ivar;
@@ -44,6 +45,7 @@ class FixVD3Balance : public Fix {
   double local_load();
   void rebalance();
   void after_exchange();
+  void iterate(std::vector<double> &, const std::vector<double> &);
   void statistics();
   void write_cells();
 

@@ -223,3 +223,29 @@ def test_time_load_runs(run, tmp_path):
     assert res.ok, res.stdout[-2000:]
     assert res.thermo[-1][-1]["f_b[5]"] == 6
     assert res.thermo[-1][-1]["Atoms"] == 864
+
+
+def test_iterations_balance_faster_with_less_migration(run, tmp_path):
+    # several generator moves per rebalance on estimated loads: the imbalance settles below
+    # 1.05 (single moves keep oscillating), fewer atoms migrate, the physics is unchanged
+    hist = {}
+    for n in (1, 5):
+        (tmp_path / str(n)).mkdir()
+        (tmp_path / str(n) / "gens.txt").write_text(BUNCHED_4)
+        res = run(LJ_SOLID + "vd3 init file gens.txt\n"
+                  f"fix b all vd3/balance 10 sigma 1.0 load count iterations {n}\n"
+                  "thermo_style custom step pe f_b f_b[2]\nthermo 10\nrun 200\n",
+                  nprocs=4, cwd=tmp_path / str(n))
+        assert res.ok, res.stdout[-3000:]
+        rows = res.thermo[-1]
+        assert rows[-1]["PotEng"] == pytest.approx(rows[0]["PotEng"], abs=1e-12)
+        hist[n] = [(r["f_b"], r["f_b[2]"]) for r in rows]
+    late = {n: max(imb for imb, _ in h[-8:]) for n, h in hist.items()}
+    assert late[5] <= 1.05 and late[5] < late[1], hist
+    assert sum(m for _, m in hist[5][-8:]) < 0.5 * sum(m for _, m in hist[1][-8:]), hist
+
+
+def test_iterations_refused_below_one(run, tmp_path):
+    res = run(LJ_SOLID + "vd3\nfix b all vd3/balance 10 iterations 0\n", nprocs=2, cwd=tmp_path)
+    assert not res.ok
+    assert "iterations must be >= 1, not 0" in res.stdout + res.stderr
