@@ -56,10 +56,15 @@ def read_dump(path, step=None):
                 a, b = lines[i + 5 + k].split()[:2]
                 lo.append(float(a))
                 hi.append(float(b))
+            flags = (lines[i + 4].split()[3:6] + ["pp"] * 3)[:3]
             cols = lines[i + 8].split()[2:]
             data = np.array([[float(v) for v in l.split()] for l in lines[i + 9:i + 9 + n]])
             if step is None or t == step:
                 found = (np.array(lo), np.array(hi), {c: data[:, j] for j, c in enumerate(cols)})
+                # vd3 stores atoms unwrapped in their cell: wrap periodic coordinates back
+                for k, c in enumerate("xyz"):
+                    if c in found[2] and flags[k] == "pp":
+                        found[2][c] = lo[k] + np.mod(found[2][c] - lo[k], hi[k] - lo[k])
             i += 9 + n
         else:
             i += 1
