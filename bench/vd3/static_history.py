@@ -6,57 +6,14 @@ imbalance history per rebalance, written to bench/vd3/results/static_history.{md
 from pathlib import Path
 
 from csph_vd3.runner import run_lammps
+from csph_vd3.vd3_static import BUNCHED_2D_8, BUNCHED_4, LJ_SOLID, LJ_WALLS_2D, balanced_run
 
 OUT = Path(__file__).resolve().parent / "results"
 
-SOLID_3D = """units lj
-atom_style atomic
-lattice fcc 0.8442
-region box block 0 8 0 8 0 8
-create_box 1 box
-create_atoms 1 box
-mass 1 1.0
-pair_style lj/cut 2.5
-pair_coeff 1 1 1.0 1.0 2.5
-neighbor 0.3 bin
-neigh_modify every 10 delay 0 check no
-fix 1 all nve
-vd3 init file gens.txt
-fix b all vd3/balance 10 sigma 1.0 load count {opts}
-thermo_style custom step pe f_b
-thermo 10
-run 400
-"""
-GENS_3D = "1.0 1.0 1.0\n2.0 1.2 1.1\n1.3 2.1 0.9\n1.1 1.0 2.2\n"
-
-WALLS_2D = """units lj
-atom_style atomic
-dimension 2
-boundary f f p
-lattice sq2 0.8442
-region box block 0 30 0 30 -0.5 0.5
-create_box 1 box
-region mat block 2 28 2 20 -0.5 0.5
-create_atoms 1 region mat
-mass 1 1.0
-pair_style lj/cut 2.5
-pair_coeff 1 1 1.0 1.0 2.5
-neighbor 0.3 bin
-neigh_modify every 10 delay 0 check no
-fix 1 all nve
-fix 2 all enforce2d
-vd3 init file gens.txt
-fix b all vd3/balance 10 sigma 1.0 load count {opts}
-thermo_style custom step pe f_b
-thermo 10
-run 600
-"""
-GENS_2D = "".join(f"{2 + 0.4 * i:.3f} {3 + 0.3 * (i % 3):.3f} 0\n" for i in range(8))
-
-CASES = [("3-d fcc LJ, periodic, 4 ranks", SOLID_3D, GENS_3D, 4, ""),
-         ("3-d fcc LJ, periodic, 4 ranks, power cells", SOLID_3D, GENS_3D, 4, "power yes"),
-         ("2-d LJ, walls, 8 ranks", WALLS_2D, GENS_2D, 8, "scale distance"),
-         ("2-d LJ, walls, 8 ranks, power cells", WALLS_2D, GENS_2D, 8, "scale distance power yes")]
+CASES = [("3-d fcc LJ, periodic, 4 ranks", LJ_SOLID, BUNCHED_4, 4, "", 400),
+         ("3-d fcc LJ, periodic, 4 ranks, power cells", LJ_SOLID, BUNCHED_4, 4, "power yes", 400),
+         ("2-d LJ, walls, 8 ranks", LJ_WALLS_2D, BUNCHED_2D_8, 8, "scale distance", 600),
+         ("2-d LJ, walls, 8 ranks, power cells", LJ_WALLS_2D, BUNCHED_2D_8, 8, "scale distance power yes", 600)]
 
 
 def main():
@@ -70,11 +27,11 @@ def main():
              "| case | start | first rebalance with imbalance <= 1.05 | last 10: max |",
              "|---|---|---|---|"]
     fig, ax = plt.subplots(figsize=(8, 5))
-    for name, deck, gens, nprocs, opts in CASES:
+    for name, deck, gens, nprocs, opts, steps in CASES:
         cwd = Path("/tmp/vd3_static") / name.replace(" ", "_").replace(",", "")
         cwd.mkdir(parents=True, exist_ok=True)
         (cwd / "gens.txt").write_text(gens)
-        res = run_lammps(deck.format(opts=opts), nprocs=nprocs, cwd=cwd)
+        res = run_lammps(balanced_run(deck, opts, steps=steps), nprocs=nprocs, cwd=cwd)
         if not res.ok:
             raise RuntimeError(res.stdout[-2000:])
         hist = [r["f_b"] for r in res.thermo[-1]][1:]      # one value per rebalance

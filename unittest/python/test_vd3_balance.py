@@ -3,23 +3,9 @@ import json
 
 import pytest
 
+from csph_vd3.vd3_static import BUNCHED_2D_8, LJ_SOLID, LJ_WALLS_2D, balanced_run
 from vd3_inputs import (BUNCHED_4, LJ_2D, LJ_MELT, SPH_THERMO, SPH_TUBE, THERMO,
                         assert_same_thermo, bunched, eam_input, read_tags, tag_dump)
-
-LJ_SOLID = """units lj
-atom_style atomic
-lattice fcc 0.8442
-region box block 0 8 0 8 0 8
-create_box 1 box
-create_atoms 1 box
-mass 1 1.0
-pair_style lj/cut 2.5
-pair_coeff 1 1 1.0 1.0 2.5
-neighbor 0.3 bin
-neigh_modify every 10 delay 0 check no
-fix 1 all nve
-"""
-
 
 def _history(res):
     return [(int(r["Step"]), r["f_b"]) for r in res.thermo[-1]]
@@ -28,10 +14,7 @@ def _history(res):
 def test_static_bunched_start_reaches_balance(run, tmp_path):
     # material at rest, four generators bunched in a corner: count-balanced within 15 rebalances
     (tmp_path / "gens.txt").write_text(BUNCHED_4)
-    res = run(LJ_SOLID + "vd3 init file gens.txt\n"
-              "fix b all vd3/balance 10 sigma 1.0 load count\n"
-              "thermo_style custom step pe f_b f_b[2] f_b[3] f_b[5]\nthermo 10\nrun 400\n",
-              nprocs=4, cwd=tmp_path)
+    res = run(balanced_run(LJ_SOLID, "", thermo="f_b f_b[2] f_b[3] f_b[5]"), nprocs=4, cwd=tmp_path)
     assert res.ok, res.stdout[-3000:]
     hist = _history(res)
     (tmp_path / "imbalance_history.json").write_text(json.dumps(hist))
@@ -44,30 +27,8 @@ def test_static_bunched_start_reaches_balance(run, tmp_path):
 
 def test_static_bunched_2d_walls_8ranks(run, tmp_path):
     # 2-d, fixed walls, material in part of the box, eight generators bunched: <= 1.05
-    deck = """units lj
-atom_style atomic
-dimension 2
-boundary f f p
-lattice sq2 0.8442
-region box block 0 30 0 30 -0.5 0.5
-create_box 1 box
-region mat block 2 28 2 20 -0.5 0.5
-create_atoms 1 region mat
-mass 1 1.0
-pair_style lj/cut 2.5
-pair_coeff 1 1 1.0 1.0 2.5
-neighbor 0.3 bin
-neigh_modify every 10 delay 0 check no
-fix 1 all nve
-fix 2 all enforce2d
-vd3 init file gens.txt
-fix b all vd3/balance 10 sigma 1.0 load count scale distance
-thermo_style custom step pe f_b f_b[7] f_b[8]
-thermo 10
-run 600
-"""
-    gens = "".join(f"{2 + 0.4 * i:.3f} {3 + 0.3 * (i % 3):.3f} 0\n" for i in range(8))
-    (tmp_path / "gens.txt").write_text(gens)
+    deck = balanced_run(LJ_WALLS_2D, "scale distance", thermo="f_b f_b[7] f_b[8]", steps=600)
+    (tmp_path / "gens.txt").write_text(BUNCHED_2D_8)
     res = run(deck, nprocs=8, cwd=tmp_path)
     assert res.ok, res.stdout[-3000:]
     hist = _history(res)

@@ -1,7 +1,8 @@
 """Input decks and checks shared by the VD3 tests (test_vd3_*.py)."""
 from pathlib import Path
 
-from csph_vd3.paths import REPO
+from csph_vd3.paths import lammps_paths
+from csph_vd3.vd3_static import BUNCHED_4  # noqa: F401  (re-exported for the tests)
 
 THERMO = """thermo_style custom step temp epair etotal press atoms
 thermo_modify format float %20.15g
@@ -22,21 +23,6 @@ neigh_modify every 10 delay 0 check no
 fix 1 all nve
 """
 
-EAM_CU = f"""units metal
-atom_style atomic
-lattice fcc 3.615
-region box block 0 5 0 5 0 5
-create_box 1 box
-create_atoms 1 box
-pair_style eam
-pair_coeff 1 1 {REPO}/../../root/.cache/csph-vd3/lammps-20250204+dfsg.1-2/lammps-4Feb2025/potentials/Cu_u3.eam
-velocity all create 1600.0 376847 loop geom
-neighbor 1.0 bin
-neigh_modify every 5 delay 0 check no
-timestep 0.002
-fix 1 all nve
-"""
-
 LJ_2D = """units lj
 atom_style atomic
 dimension 2
@@ -54,13 +40,23 @@ fix 1 all nve
 fix 2 all enforce2d
 """
 
-LAMMPS_POTENTIALS = Path("/root/.cache/csph-vd3/lammps-20250204+dfsg.1-2/lammps-4Feb2025/potentials")
-
-
 def eam_input():
-    return EAM_CU.replace(
-        f"{REPO}/../../root/.cache/csph-vd3/lammps-20250204+dfsg.1-2/lammps-4Feb2025/potentials",
-        str(LAMMPS_POTENTIALS))
+    """Cu EAM melt; the potential file comes from the pinned LAMMPS source of this checkout."""
+    pot = Path(lammps_paths()["LAMMPS_SRC"]) / "potentials" / "Cu_u3.eam"
+    return f"""units metal
+atom_style atomic
+lattice fcc 3.615
+region box block 0 5 0 5 0 5
+create_box 1 box
+create_atoms 1 box
+pair_style eam
+pair_coeff 1 1 {pot}
+velocity all create 1600.0 376847 loop geom
+neighbor 1.0 bin
+neigh_modify every 5 delay 0 check no
+timestep 0.002
+fix 1 all nve
+"""
 
 
 def tag_dump(nsteps_every):
@@ -123,7 +119,6 @@ thermo_modify format float %20.15g norm no
 """
 
 # four generators bunched in one corner of the box (cells far from balanced)
-BUNCHED_4 = "1.0 1.0 1.0\n2.0 1.2 1.1\n1.3 2.1 0.9\n1.1 1.0 2.2\n"
 
 
 def bunched(n, lo=0.5, spread=1.5, seed=1):
