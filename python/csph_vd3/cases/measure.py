@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from csph_vd3.errors import l1  # noqa: F401  (the one L1 definition; re-exported to the cases)
 from csph_vd3.runner import run_lammps
 
 _LOOP = re.compile(r"Loop time of\s+(\S+)\s+on\s+(\d+)\s+procs\s+for\s+(\d+)\s+steps\s+with\s+(\d+)\s+atoms")
@@ -67,13 +68,6 @@ def read_dump(path):
     out = {c: data[:, j] for j, c in enumerate(cols)}
     out["_step"] = step
     return out
-
-
-def l1(values, exact, weights):
-    """Weighted mean absolute error: sum w |f - f_ex| / sum w (with w = particle volumes it is
-    the integral of |f - f_ex| over the window divided by its length)."""
-    w = np.asarray(weights, dtype=float)
-    return float(np.sum(w * np.abs(np.asarray(values) - np.asarray(exact))) / np.sum(w))
 
 
 def run_input(text, nprocs=1, cwd=None, timeout=1800):
