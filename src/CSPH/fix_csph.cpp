@@ -158,6 +158,10 @@ double *FixCSPH::de() const { return atom->dvector[ide]; }
 
 void FixCSPH::init()
 {
+  // rRESPA would call none of the non-respa hooks: no state for the pair, no integration
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix csph does not support run_style respa: use run_style verlet");
+
   pair = dynamic_cast<PairCSPH *>(force->pair_match("^csph", 0));
   if (!pair) error->all(FLERR, "Fix csph requires pair_style csph");
 
