@@ -10,6 +10,7 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "compute_csph_atom.h"
 #include "compute_csph_totals.h"
 #include "fix_csph.h"
 #include "fix_csph_eos.h"
@@ -30,6 +31,11 @@ static Fix *fix_csph_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fix_csph_eos_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixCSPHEOS(lmp, argc, argv);
+}
+
+static Compute *compute_csph_atom_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeCSPHAtom(lmp, argc, argv);
 }
 
 static Compute *compute_csph_totals_creator(LAMMPS *lmp, int argc, char **argv)
@@ -61,6 +67,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "csph/eos";
   plugin.info = "CSPH equation of state per atom type";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_csph_eos_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "csph/atom";
+  plugin.info = "CSPH per-atom density, energy, pressure, sound speed, h, rates";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_csph_atom_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";
