@@ -17,12 +17,15 @@ from csph_vd3.runner import run_lammps
 
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "results"
-METHODS = ["brick", "rcb", "rcbtime", "vd3flow", "vd3bal", "vd3flowwall", "vd3balwall", "vd3iter"]
+METHODS = ["brick", "rcb", "rcbtime", "vd3flow", "vd3bal", "vd3flowwall", "vd3balwall", "vd3iter",
+           "vd3tol"]
 LABEL = {"brick": "brick (static)", "rcb": "tiled + balance rcb (neigh)",
          "rcbtime": "tiled + balance rcb (time)", "vd3flow": "VD3 sigma=0 (flow only)",
          "vd3bal": "VD3 sigma=0.7 (count)", "vd3flowwall": "VD3 images no, sigma=0",
          "vd3balwall": "VD3 images no, sigma=0.7 (count)",
-         "vd3iter": "VD3 sigma=0.7 (count), 5 iterations"}
+         "vd3iter": "VD3 sigma=0.7 (count), 5 iterations",
+         "vd3tol": "VD3 sigma=0.7 (count), 5 iterations, initial 50, thresh 1.03"}
+STEADY = 6    # 'after the start': intervals of 100 steps from step 600 on
 PROBLEMS = ["expand", "blast"]
 
 STAT = re.compile(r"^(Nlocal|Nghost):\s+(\S+) ave\s+(\S+) max\s+(\S+) min", re.M)
@@ -59,8 +62,13 @@ def moved(snaps):
 
 def one(problem, method, nprocs, nchunk, chunk, dump, tmp):
     cwd = tmp / f"{problem}_{method}_{nprocs}"
+    deck = (HERE / "in.vd3_bench").read_text()
+    vd3 = method.startswith("vd3")
+    if vd3:    # the fix's own counters: migrated at the last move, moves, their wall time
+        deck = deck.replace("thermo_style custom step temp pe atoms f_bal",
+                            "thermo_style custom step temp pe atoms f_bal f_bal[2] f_bal[5] f_bal[6]")
     t0 = time.time()
-    res = run_lammps((HERE / "in.vd3_bench").read_text(), nprocs=nprocs, cwd=cwd,
+    res = run_lammps(deck, nprocs=nprocs, cwd=cwd,
                      variables={"problem": problem, "method": method, "nchunk": nchunk,
                                 "chunk": chunk, "dumpevery": 100 if dump else 0})
     wall = time.time() - t0
@@ -78,28 +86,21 @@ def one(problem, method, nprocs, nchunk, chunk, dump, tmp):
            "ghost_max": [g[1] for g in ngh], "ghost_ave": [g[0] for g in ngh],
            "loop": loops, "loop_total": sum(loops), "wall": wall,
            "modify": sum(sec.get("Modify", [])), "comm": sum(sec.get("Comm", []))}
-    # VD3: the fix's own counters from the last thermo row of every chunk
-    if method.startswith("vd3"):
-        rec["vd3_migrated"] = [r[-1].get("f_bal", 0.0) for r in res.thermo]
+    if vd3:
+        # a step that ends one run and starts the next appears twice: keep the end-of-run row
+        # (the move at that step), not the setup row of the next run
+        rows = {}
+        for block in res.thermo:
+            for r in block:
+                rows.setdefault(int(r["Step"]), r)
+        steps = sorted(rows)
+        rec["migrated_per_rebalance"] = [rows[s]["f_bal[2]"] for s in steps if s % 100 == 0 and s > 0]
+        rec["migrated_setup"] = rows[0]["f_bal[2]"]
+        rec["rebalances"] = res.thermo[-1][-1]["f_bal[5]"]
+        rec["rebalance_time"] = res.thermo[-1][-1]["f_bal[6]"]
     if dump:
-        mv = moved(owners(cwd / "owners.dump"))
-        rec["moved_per_100"] = mv
+        rec["moved_per_100"] = moved(owners(cwd / "owners.dump"))
     return rec
-
-
-def extra_vd3(problem, method, nprocs, nchunk, chunk, tmp):
-    """rebalance counters of fix vd3/balance: migrated per rebalance and rebalance cost."""
-    cwd = tmp / f"{problem}_{method}_{nprocs}_c"
-    deck = (HERE / "in.vd3_bench").read_text().replace(
-        "thermo_style custom step temp pe atoms f_bal",
-        "thermo_style custom step temp pe atoms f_bal f_bal[2] f_bal[5] f_bal[6]")
-    res = run_lammps(deck, nprocs=nprocs, cwd=cwd,
-                     variables={"problem": problem, "method": method, "nchunk": nchunk,
-                                "chunk": chunk, "dumpevery": 0})
-    rows = [r for block in res.thermo for r in block]
-    mig = [r["f_bal[2]"] for r in rows if r["Step"] % 100 == 0 and r["Step"] > 0]
-    return {"migrated_per_rebalance": mig, "rebalances": rows[-1]["f_bal[5]"],
-            "rebalance_time": rows[-1]["f_bal[6]"]}
 
 
 def main():
@@ -120,10 +121,9 @@ def main():
         for method in args.methods:
             key = f"{problem}/{method}"
             rec = one(problem, method, 8, nchunk, chunk, True, tmp)
-            if method.startswith("vd3"):
-                rec.update(extra_vd3(problem, method, 8, nchunk, chunk, tmp))
             rec2 = one(problem, method, 2, nchunk, chunk, False, tmp)
             rec["loop_2ranks"] = rec2["loop_total"]
+            rec["rebalance_time_2ranks"] = rec2.get("rebalance_time")
             data["runs"][key] = rec
             print(key, f"imb_final={rec['imbalance'][-1]:.3f}",
                   f"loop8={rec['loop_total']:.2f}s loop2={rec['loop_2ranks']:.2f}s", flush=True)
@@ -139,6 +139,8 @@ def report(data):
     fig, axes = plt.subplots(2, 3, figsize=(15, 8))
     for row, problem in enumerate(PROBLEMS):
         for method in METHODS:
+            if f"{problem}/{method}" not in data["runs"]:
+                continue
             r = data["runs"][f"{problem}/{method}"]
             axes[row][0].plot(steps, r["imbalance"], "o-", label=LABEL[method])
             axes[row][1].plot(steps, r["ghost_max"], "o-", label=LABEL[method])
@@ -154,33 +156,45 @@ def report(data):
     fig.savefig(OUT / "vd3_bench.png", dpi=90)
 
     lines = ["# VD3 dynamic benchmark (2-d LJ, 8 ranks oversubscribed on 2 cores)", "",
-             f"{data['nchunk']} chunks of {data['chunk']} steps; rebalancing every 100 steps. "
-             "Imbalance = max/mean owned atoms at chunk ends; ghosts from the LAMMPS summary; "
-             "migration = atoms whose owner rank changed between dumps 100 steps apart "
-             "(all migration, rebalancing and ordinary exchange). Loop times on 8 oversubscribed "
-             "ranks are not performance numbers; the 2-rank column is wall time on 2 real cores.",
-             "", "Regenerate: `LAMMPS_PLUGIN_PATH=<plugins> build/venv/bin/python "
+             f"{data['nchunk']} chunks (separate `run` commands) of {data['chunk']} steps; "
+             "rebalancing every 100 steps. Imbalance = max/mean owned atoms at chunk ends; "
+             "ghosts from the LAMMPS summary. Loop times on 8 oversubscribed ranks are not "
+             "performance numbers; the 2-rank columns are on 2 real cores.", "",
+             "Migration, like with like: *moved per 100 steps* is the same measure for every "
+             "method, atoms whose owner rank changed between dumps 100 steps apart (rebalancing "
+             "and ordinary exchange together; rcb rebalances only when its imbalance exceeds "
+             "1.05, so its mean is a few large repartitions plus the exchange in between). "
+             "*VD3 migrated per rebalance* is the fix's own count (atoms sent by the exchange "
+             "right after a move), which rcb does not report: compare rcb with VD3 in the "
+             "'moved per 100 steps' columns only. Neither counts the balancing at setup "
+             "(fix balance balances at setup; VD3 with *initial* too, its setup migration is "
+             "the last column). 'From step 600' leaves out the start, where VD3 without "
+             "*initial* walks its generators from the brick centres into the matter.", "",
+             "Regenerate: `LAMMPS_PLUGIN_PATH=<plugins> build/venv/bin/python "
              "bench/vd3/run_bench.py` (`--methods vd3flow vd3bal` reruns only those).", ""]
     for problem in PROBLEMS:
         lines += [f"## {problem}", "",
-                  "| method | imbalance mean / final | ghost max (mean over run) | moved per 100 steps "
-                  "(mean) | VD3 migrated per rebalance (mean) | rebalance time s (% of loop) "
-                  "| loop 8 ranks s | loop 2 ranks s |",
-                  "|---|---|---|---|---|---|---|---|"]
+                  "| method | imbalance mean / final | ghost max (mean over run) | moved per 100 "
+                  "steps (mean) | moved per 100 steps from step 600 | VD3 migrated per rebalance "
+                  "(mean) | rebalance time 8 ranks s (% of loop) | loop 8 ranks s | loop 2 ranks s "
+                  "| rebalance % of loop, 2 ranks | VD3 migrated at setup |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
         for method in METHODS:
-            r = data["runs"][f"{problem}/{method}"]
+            key = f"{problem}/{method}"
+            if key not in data["runs"]:
+                continue
+            r = data["runs"][key]
             mv = r.get("moved_per_100", [0])
             mig = r.get("migrated_per_rebalance")
-            cost = r.get("rebalance_time")
-            lines.append(
-                f"| {LABEL[method]} | {np.mean(r['imbalance']):.3f} / {r['imbalance'][-1]:.3f} | "
-                f"{np.mean(r['ghost_max']):.0f} | {np.mean(mv):.1f} | "
-                f"{np.mean(mig):.1f} | " if mig else
-                f"| {LABEL[method]} | {np.mean(r['imbalance']):.3f} / {r['imbalance'][-1]:.3f} | "
-                f"{np.mean(r['ghost_max']):.0f} | {np.mean(mv):.1f} | - | ")
-            lines[-1] += (f"{cost:.3f} ({100 * cost / r['loop_total']:.1f} %) | " if cost is not None
-                          else "- | ")
-            lines[-1] += f"{r['loop_total']:.2f} | {r['loop_2ranks']:.2f} |"
+            cost, cost2 = r.get("rebalance_time"), r.get("rebalance_time_2ranks")
+            cells = [LABEL[method], f"{np.mean(r['imbalance']):.3f} / {r['imbalance'][-1]:.3f}",
+                     f"{np.mean(r['ghost_max']):.0f}", f"{np.mean(mv):.1f}",
+                     f"{np.mean(mv[STEADY:]):.1f}", f"{np.mean(mig):.1f}" if mig else "-",
+                     f"{cost:.3f} ({100 * cost / r['loop_total']:.1f} %)" if cost is not None else "-",
+                     f"{r['loop_total']:.2f}", f"{r['loop_2ranks']:.2f}",
+                     f"{100 * cost2 / r['loop_2ranks']:.1f} %" if cost2 is not None else "-",
+                     f"{r['migrated_setup']:.0f}" if "migrated_setup" in r else "-"]
+            lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
     lines += ["![imbalance, ghosts, migration](vd3_bench.png)", ""]
     (OUT / "results.md").write_text("\n".join(lines))

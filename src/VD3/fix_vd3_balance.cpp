@@ -28,7 +28,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), measure(COUNT), power(0), niter(1), scale_distance(0), sigma(0.5), cap(0.25), gain(0.25), ivar(-1),
+    Fix(lmp, narg, arg), measure(COUNT), power(0), scale_distance(0), niter(1), ninitial(0),
+    initial_done(0), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.0), cap(0.25), gain(0.25), ivar(-1),
     imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0),
     work_last(0.0), wall_last(0.0), pending(0), cellfp(nullptr)
 {
@@ -43,6 +44,18 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
       sigma = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (sigma < 0.0 || sigma > 1.0)
         error->all(FLERR, iarg + 1, "fix vd3/balance sigma must be in [0,1], not {}", sigma);
+    } else if (strcmp(arg[iarg], "flow") == 0) {
+      flow = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (flow < 0.0 || flow > 1.0)
+        error->all(FLERR, iarg + 1, "fix vd3/balance flow must be in [0,1], not {}", flow);
+    } else if (strcmp(arg[iarg], "thresh") == 0) {
+      thresh = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (thresh < 1.0)
+        error->all(FLERR, iarg + 1, "fix vd3/balance thresh must be >= 1, not {}", thresh);
+    } else if (strcmp(arg[iarg], "initial") == 0) {
+      ninitial = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (ninitial < 0)
+        error->all(FLERR, iarg + 1, "fix vd3/balance initial must be >= 0, not {}", ninitial);
     } else if (strcmp(arg[iarg], "load") == 0) {
       if (strcmp(arg[iarg + 1], "count") == 0) measure = COUNT;
       else if (strcmp(arg[iarg + 1], "pairs") == 0) measure = PAIRS;
@@ -75,6 +88,7 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, iarg, "Unknown fix vd3/balance keyword {}", arg[iarg]);
     iarg += 2;
   }
+  if (flow < 0.0) flow = 1.0 - sigma;
 
   if (!dynamic_cast<CommVD3 *>(comm))
     error->all(FLERR, "Fix vd3/balance needs the vd3 decomposition: use the vd3 command first");
@@ -153,6 +167,20 @@ void FixVD3Balance::setup_pre_exchange()
   next_reneighbor = (update->ntimestep / nevery) * nevery + nevery;
   work_last = 0.0;
   wall_last = platform::walltime();
+  if (ninitial == 0 || power || initial_done) return;
+  initial_done = 1;
+
+  // balancing moves on estimated loads before the run, as fix balance balances at setup;
+  // the setup exchange that follows migrates the atoms once
+  const double t0 = platform::walltime();
+  CommVD3 *c = vd3();
+  std::vector<double> frac = c->generators_frac();
+  iterate(frac, c->weights(), ninitial, 1);
+  c->set_generators(frac, c->weights());
+  nrebalance += 1.0;
+  double dt = platform::walltime() - t0, dtmax;
+  MPI_Allreduce(&dt, &dtmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  cost += dtmax;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -291,31 +319,13 @@ void FixVD3Balance::rebalance()
 
   const VD3::Cell &cell = c->cell();
   const VD3::Box &box = c->box();
-  const double rc = neighbor->cutneighmax;
+  // inside the tolerance only the matter is followed: no balancing move, no migration for it
+  const bool balance = imbalance > thresh;
   double dg[3] = {0.0, 0.0, 0.0}, dw = 0.0;
-  int nface = 0;
-  for (const auto &f : cell.faces) {
-    if (f.nbr < 0 || f.nbr == me) continue;
-    double e[3], r = 0.0;
-    for (int k = 0; k < 3; k++) {
-      e[k] = f.img[k] - cell.g[k];
-      r += e[k] * e[k];
-    }
-    r = std::sqrt(r);
-    if (r <= 0.0) continue;
-    const double lsum2 = load[f.nbr] + load[me];
-    const double rel = lsum2 > 0.0 ? (load[f.nbr] - load[me]) / lsum2 : 0.0;
-    // step along the pair: gain (L_j - L_i)/(L_j + L_i) times r_c (or the pair distance),
-    // never more than cap times the pair distance
-    double step = gain * rel * (scale_distance ? r : rc);
-    step = std::max(-cap * r, std::min(cap * r, step));
-    for (int k = 0; k < 3; k++) dg[k] += step * e[k] / r;
-    dw += 2.0 * r * step;
-    nface++;
-  }
+  const int nface = balance ? balance_shift(cell, load, dg, dw) : 0;
 
   double dr[3];
-  for (int k = 0; k < 3; k++) dr[k] = (1.0 - sigma) * drift[k] + (power ? 0.0 : sigma * dg[k]);
+  for (int k = 0; k < 3; k++) dr[k] = flow * drift[k] + (power ? 0.0 : sigma * dg[k]);
   if (box.dimension == 2) dr[2] = 0.0;
   if (c->slab >= 0) dr[c->slab] = 0.0;
   drift[0] = drift[1] = drift[2] = 0.0;
@@ -339,7 +349,7 @@ void FixVD3Balance::rebalance()
     for (int k = 0; k < 3; k++) frac[3 * p + k] = all[4 * p + k];
     weights[p] = all[4 * p + 3] - wmin;    // only differences matter
   }
-  if (niter > 1 && !power) iterate(frac, weights);
+  if (niter > 1 && !power && balance) iterate(frac, weights, niter - 1, 0);
   c->set_generators(frac, weights);
 
   pending = 1;
@@ -349,35 +359,77 @@ void FixVD3Balance::rebalance()
   cost += dtmax;
 }
 
-/* ---------------------------------------------------------------------- */
-
 /* ----------------------------------------------------------------------
-   further balancing moves of the generators alone, atoms staying where they are: the load
-   of a trial cell is estimated from the atoms it would own (per-atom weights: 1 for count,
-   the variable, else my measured load spread over my atoms)
+   balancing shift dg of my generator from the loads of my Voronoi neighbours and the matching
+   power-weight change dw: dg = sum_j min(gain l (L_j - L_i)/(L_j + L_i), cap r_ij) e_ij,
+   dw = sum_j 2 r_ij |dg_ij|; returns the number of faces with a neighbour
 ------------------------------------------------------------------------- */
 
-void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double> &weights)
+int FixVD3Balance::balance_shift(const VD3::Cell &cell, const std::vector<double> &load,
+                                 double *dg, double &dw)
+{
+  const int me = comm->me;
+  const double rc = neighbor->cutneighmax;
+  int nface = 0;
+  for (const auto &f : cell.faces) {
+    if (f.nbr < 0 || f.nbr == me) continue;
+    double e[3], r = 0.0;
+    for (int k = 0; k < 3; k++) {
+      e[k] = f.img[k] - cell.g[k];
+      r += e[k] * e[k];
+    }
+    r = std::sqrt(r);
+    if (r <= 0.0) continue;
+    const double lsum2 = load[f.nbr] + load[me];
+    const double rel = lsum2 > 0.0 ? (load[f.nbr] - load[me]) / lsum2 : 0.0;
+    double step = gain * rel * (scale_distance ? r : rc);
+    step = std::max(-cap * r, std::min(cap * r, step));
+    for (int k = 0; k < 3; k++) dg[k] += step * e[k] / r;
+    dw += 2.0 * r * step;
+    nface++;
+  }
+  return nface;
+}
+
+/* ----------------------------------------------------------------------
+   per-atom load for the estimated loads of trial cells: 1 for count, the variable, else
+   my measured load spread over my atoms (1 per atom before any measurement: unit)
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::atom_weights(std::vector<double> &wat, int unit)
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  wat.assign(std::max(nlocal, 1), 0.0);
+  if (measure == VARIABLE) input->variable->compute_atom(ivar, igroup, wat.data(), 1, 0);
+  const double each = (unit || !nlocal) ? 1.0 : local_load_last / nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) wat[i] = 0.0;
+    else if (measure == COUNT) wat[i] = 1.0;
+    else if (measure != VARIABLE) wat[i] = each;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   up to nmove balancing moves of the generators alone, atoms staying where they are, on the
+   loads of the trial cells estimated from the atoms they would own; stops as soon as the
+   estimated imbalance is within thresh (all ranks see the same estimate)
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double> &weights,
+                            int nmove, int unit)
 {
   CommVD3 *c = vd3();
   const int nprocs = comm->nprocs, me = comm->me, nlocal = atom->nlocal;
   const VD3::Box &box = c->box();
   double **x = atom->x;
-  const int *mask = atom->mask;
 
-  std::vector<double> wat(std::max(nlocal, 1), 0.0);
-  if (measure == VARIABLE) input->variable->compute_atom(ivar, igroup, wat.data(), 1, 0);
-  const double mine = (measure == COUNT || measure == VARIABLE) ? 0.0 : local_load_last;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) wat[i] = 0.0;
-    else if (measure == COUNT) wat[i] = 1.0;
-    else if (measure != VARIABLE) wat[i] = nlocal ? mine / nlocal : 0.0;
-  }
+  std::vector<double> wat;
+  atom_weights(wat, unit);
 
-  const double rc = neighbor->cutneighmax;
   std::vector<double> gen(3 * nprocs), load(nprocs), part(nprocs), all(3 * nprocs);
   VD3::Cell cell;
-  for (int it = 1; it < niter; it++) {
+  for (int it = 0; it < nmove; it++) {
     for (int p = 0; p < nprocs; p++)
       for (int k = 0; k < 3; k++) {
         double f = frac[3 * p + k];
@@ -391,28 +443,18 @@ void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double>
     for (int i = 0; i < nlocal; i++)
       part[VD3::nearest(box, nprocs, gen.data(), weights.data(), x[i])] += wat[i];
     MPI_Allreduce(part.data(), load.data(), nprocs, MPI_DOUBLE, MPI_SUM, world);
+    double lsum = 0.0, lmax = 0.0;
+    for (double l : load) lsum += l, lmax = std::max(lmax, l);
+    if (lsum <= 0.0 || lmax * nprocs <= thresh * lsum) break;
 
     VD3::compute_cell(box, nprocs, gen.data(), weights.data(), me, cell);
-    double dg[3] = {0.0, 0.0, 0.0};
-    for (const auto &f : cell.faces) {
-      if (f.nbr < 0 || f.nbr == me) continue;
-      double e[3], r = 0.0;
-      for (int k = 0; k < 3; k++) {
-        e[k] = f.img[k] - cell.g[k];
-        r += e[k] * e[k];
-      }
-      r = std::sqrt(r);
-      if (r <= 0.0) continue;
-      const double l2 = load[f.nbr] + load[me];
-      const double rel = l2 > 0.0 ? (load[f.nbr] - load[me]) / l2 : 0.0;
-      double step = gain * rel * (scale_distance ? r : rc);
-      step = std::max(-cap * r, std::min(cap * r, step));
-      for (int k = 0; k < 3; k++) dg[k] += step * e[k] / r;
-    }
+    double dg[3] = {0.0, 0.0, 0.0}, dw = 0.0;
+    balance_shift(cell, load, dg, dw);
     if (box.dimension == 2) dg[2] = 0.0;
     if (c->slab >= 0) dg[c->slab] = 0.0;
     double mynew[3];
-    for (int k = 0; k < 3; k++) mynew[k] = (gen[3 * me + k] + sigma * dg[k] - box.lo[k]) / box.prd[k];
+    for (int k = 0; k < 3; k++)
+      mynew[k] = (gen[3 * me + k] + sigma * dg[k] - box.lo[k]) / box.prd[k];
     MPI_Allgather(mynew, 3, MPI_DOUBLE, all.data(), 3, MPI_DOUBLE, world);
     frac = all;
   }

@@ -11,6 +11,7 @@
 #define LMP_FIX_VD3_BALANCE_H
 
 #include "fix.h"
+#include "vd3_cells.h"
 
 #include <string>
 #include <vector>
@@ -35,9 +36,9 @@ class FixVD3Balance : public Fix {
 
  private:
   enum { COUNT, PAIRS, TIME, VARIABLE };
-  int nevery, measure, power, scale_distance, niter;
+  int nevery, measure, power, scale_distance, niter, ninitial, initial_done;
   double local_load_last;
-  double sigma, cap, gain;
+  double sigma, flow, thresh, cap, gain;
   std::string varname, cellfile;
   int ivar;
 
@@ -45,7 +46,9 @@ class FixVD3Balance : public Fix {
   double local_load();
   void rebalance();
   void after_exchange();
-  void iterate(std::vector<double> &, const std::vector<double> &);
+  int balance_shift(const VD3::Cell &, const std::vector<double> &, double *, double &);
+  void atom_weights(std::vector<double> &, int);
+  void iterate(std::vector<double> &, const std::vector<double> &, int, int);
   void statistics();
   void write_cells();
 

@@ -51,6 +51,9 @@ CASES = {
                   "fix b all vd3/balance 10 sigma 0.7 load pairs", THERMO, 1e-8),
     "lj_2d_variable": (LJ_2D, "vd3 init random 5\nvariable w atom 1.0+x/lx",
                        "fix b all vd3/balance 25 sigma 1.0 load v_w", THERMO, 1e-8),
+    "lj_melt_thresh_initial": (LJ_MELT, "vd3 init random 17",
+                               "fix b all vd3/balance 10 sigma 0.5 flow 1.0 thresh 1.02 "
+                               "iterations 3 initial 20", THERMO, 1e-8),
 }
 
 
@@ -210,3 +213,23 @@ def test_iterations_refused_below_one(run, tmp_path):
     res = run(LJ_SOLID + "vd3\nfix b all vd3/balance 10 iterations 0\n", nprocs=2, cwd=tmp_path)
     assert not res.ok
     assert "iterations must be >= 1, not 0" in res.stdout + res.stderr
+
+
+def test_initial_and_thresh_static_solid(run, tmp_path):
+    # bunched start balanced at setup (initial), then no balancing move inside thresh: the
+    # material is at rest, so after the setup nothing migrates at all; a second run does not
+    # redo the setup balancing
+    (tmp_path / "gens.txt").write_text(BUNCHED_4)
+    res = run(LJ_SOLID + "vd3 init file gens.txt\n"
+              "fix b all vd3/balance 10 sigma 1.0 load count iterations 5 initial 50 "
+              "thresh 1.05\nthermo_style custom step pe f_b f_b[2] f_b[5]\nthermo 10\n"
+              "run 200\nrun 100\n", nprocs=4, cwd=tmp_path)
+    assert res.ok, res.stdout[-3000:]
+    first, second = res.thermo[-2], res.thermo[-1]
+    assert first[0]["f_b"] <= 1.05, first[0]                # balanced before step 1
+    assert first[0]["f_b[2]"] > 100 and first[0]["f_b[5]"] == 1   # by the setup move
+    rows = first[1:] + second[1:]
+    assert all(r["f_b"] <= 1.05 for r in rows), rows
+    assert all(r["f_b[2]"] == 0 for r in rows), rows        # inside thresh: no migration
+    assert second[-1]["f_b[5]"] == 1 + 20 + 10
+    assert second[-1]["PotEng"] == pytest.approx(first[0]["PotEng"], abs=1e-12)
