@@ -15,7 +15,8 @@ pre_commands: ! |
   # (the harness wants the fix ID test); the harness then sets its molecular force field, which
   # post_commands replace by pair csph. After the harness clear and read_restart, post_commands
   # define fix test again with the state from the restart file: the restarted run must give
-  # the same positions and velocities as the uninterrupted one (also with per-atom masses).
+  # the positions and velocities of run 4, write_restart, run 4 without clear (also with
+  # per-atom masses; a new run re-evaluates forces at the step state, so run 8 differs).
   # run_style verlet: fix csph refuses run_style respa (all CSPH forces act on one time step),
   # so the harness r-RESPA checks repeat the Verlet run here; the refusal is tested in pytest.
   variable hub index test
