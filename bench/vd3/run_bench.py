@@ -171,7 +171,8 @@ def report(data):
              "the last column). 'From step 600' leaves out the start, where VD3 without "
              "*initial* walks its generators from the brick centres into the matter.", "",
              "Regenerate: `LAMMPS_PLUGIN_PATH=<plugins> build/venv/bin/python "
-             "bench/vd3/run_bench.py` (`--methods vd3flow vd3bal` reruns only those).", ""]
+             "bench/vd3/run_bench.py` (`--methods vd3flow vd3bal` reruns only those). "
+             "Why VD3 migrated, before/after and the targets: analysis.md.", ""]
     for problem in PROBLEMS:
         lines += [f"## {problem}", "",
                   "| method | imbalance mean / final | ghost max (mean over run) | moved per 100 "

@@ -1,0 +1,39 @@
+"""VD3 benchmark variants: one fix vd3/balance keyword set on a problem of bench/vd3, 8 ranks.
+
+    LAMMPS_PLUGIN_PATH=... build/venv/bin/python bench/vd3/variants.py expand TAG sigma 0.7 ... thresh 1.03
+    (TAG alone with no keywords runs the method TAG of in.vd3_bench, e.g. rcb)
+"""
+import sys, json
+sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent))
+from pathlib import Path
+import numpy as np
+import run_bench as rb
+from csph_vd3.runner import run_lammps
+
+def exp(problem, tag, args, nprocs=8, nchunk=10, chunk=300):
+    deck = (rb.HERE / "in.vd3_bench").read_text()
+    deck = deck.replace('if "${method} == brick"', f'if "${{method}} == vd3x" then &\n  "vd3" &\n  "fix bal all vd3/balance ${{rebalance}} {args}"\nif "${{method}} == brick"')
+    if args: deck = deck.replace("thermo_style custom step temp pe atoms f_bal",
+                        "thermo_style custom step temp pe atoms f_bal f_bal[2] f_bal[5] f_bal[6]")
+    cwd = Path(f"/tmp/vd3_bench_runs/variants_{problem}_{tag}")
+    res = run_lammps(deck, nprocs=nprocs, cwd=cwd, variables={"problem": problem, "method": "vd3x" if args else tag,
+                     "nchunk": nchunk, "chunk": chunk, "dumpevery": 100})
+    assert res.ok, res.stdout[-2000:]
+    text = res.stdout
+    nloc = [tuple(map(float, s[1:])) for s in rb.STAT.findall(text) if s[0] == "Nlocal"]
+    ngh = [tuple(map(float, s[1:])) for s in rb.STAT.findall(text) if s[0] == "Nghost"]
+    loops = [float(m[0]) for m in rb.LOOP.findall(text)]
+    imb = [hi / ave for ave, hi, lo in nloc]
+    mv = rb.moved(rb.owners(cwd / "owners.dump"))
+    rows = [r for b in res.thermo for r in b]
+    cost = rows[-1].get("f_bal[6]", float("nan")) if args else float("nan")
+    out = dict(imb_mean=np.mean(imb), imb_final=imb[-1], imb_late=np.mean(imb[2:]), ghost=np.mean([g[1] for g in ngh]),
+               moved_all=np.mean(mv), moved_late=np.mean(mv[6:]), loop=sum(loops), cost=cost,
+               costpct=100 * cost / sum(loops))
+    print(problem, tag, args, " ".join(f"{k}={v:.3f}" for k, v in out.items()), flush=True)
+    print("   moved", mv, "\n   imb", [round(x, 3) for x in imb], flush=True)
+    return out
+
+if __name__ == "__main__":
+    problem, tag = sys.argv[1], sys.argv[2]
+    exp(problem, tag, " ".join(sys.argv[3:]))
