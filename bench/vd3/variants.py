@@ -1,7 +1,8 @@
 """VD3 benchmark variants: one fix vd3/balance keyword set on a problem of bench/vd3, 8 ranks.
 
     LAMMPS_PLUGIN_PATH=... build/venv/bin/python bench/vd3/variants.py expand TAG sigma 0.7 ... thresh 1.03
-    (TAG alone with no keywords runs the method TAG of in.vd3_bench, e.g. rcb)
+    (TAG alone with no keywords runs the method TAG of in.vd3_bench, e.g. rcb; a TAG starting
+    with "wall" installs 'vd3 images no', with "rand" 'vd3 init random 7')
 """
 import sys, json
 sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent))
@@ -12,7 +13,9 @@ from csph_vd3.runner import run_lammps
 
 def exp(problem, tag, args, nprocs=8, nchunk=10, chunk=300):
     deck = (rb.HERE / "in.vd3_bench").read_text()
-    deck = deck.replace('if "${method} == brick"', f'if "${{method}} == vd3x" then &\n  "vd3" &\n  "fix bal all vd3/balance ${{rebalance}} {args}"\nif "${{method}} == brick"')
+    install = ("vd3 images no" if tag.startswith("wall") else
+               "vd3 init random 7" if tag.startswith("rand") else "vd3")
+    deck = deck.replace('if "${method} == brick"', f'if "${{method}} == vd3x" then &\n  "{install}" &\n  "fix bal all vd3/balance ${{rebalance}} {args}"\nif "${{method}} == brick"')
     if args: deck = deck.replace("thermo_style custom step temp pe atoms f_bal",
                         "thermo_style custom step temp pe atoms f_bal f_bal[2] f_bal[5] f_bal[6]")
     cwd = Path(f"/tmp/vd3_bench_runs/variants_{problem}_{tag}")

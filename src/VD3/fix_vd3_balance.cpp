@@ -29,7 +29,7 @@ using namespace FixConst;
 
 FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), measure(COUNT), power(0), scale_distance(0), niter(1), ninitial(0),
-    initial_done(0), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.0), cap(0.25), gain(0.25), ivar(-1),
+    initial_done(0), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.0), compact(0.0), cap(0.25), gain(0.25), ivar(-1),
     imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0),
     work_last(0.0), wall_last(0.0), pending(0), cellfp(nullptr)
 {
@@ -52,6 +52,10 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
       thresh = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (thresh < 1.0)
         error->all(FLERR, iarg + 1, "fix vd3/balance thresh must be >= 1, not {}", thresh);
+    } else if (strcmp(arg[iarg], "compact") == 0) {
+      compact = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (compact < 0.0 || compact > 1.0)
+        error->all(FLERR, iarg + 1, "fix vd3/balance compact must be in [0,1], not {}", compact);
     } else if (strcmp(arg[iarg], "initial") == 0) {
       ninitial = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (ninitial < 0)
@@ -326,6 +330,18 @@ void FixVD3Balance::rebalance()
 
   double dr[3];
   for (int k = 0; k < 3; k++) dr[k] = flow * drift[k] + (power ? 0.0 : sigma * dg[k]);
+  if (compact > 0.0 && balance && atom->nlocal > 0) {
+    // toward the centroid of my atoms (stored near my generator or one box length up): keeps
+    // the cells round, as in a centroidal Voronoi tessellation
+    double cen[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int k = 0; k < 3; k++) cen[k] += atom->x[i][k];
+    for (int k = 0; k < 3; k++) {
+      double d = cen[k] / atom->nlocal - cell.g[k];
+      if (box.periodic[k]) d -= box.prd[k] * std::round(d / box.prd[k]);
+      dr[k] += compact * d;
+    }
+  }
   if (box.dimension == 2) dr[2] = 0.0;
   if (c->slab >= 0) dr[c->slab] = 0.0;
   drift[0] = drift[1] = drift[2] = 0.0;

@@ -38,7 +38,7 @@ class FixVD3Balance : public Fix {
   enum { COUNT, PAIRS, TIME, VARIABLE };
   int nevery, measure, power, scale_distance, niter, ninitial, initial_done;
   double local_load_last;
-  double sigma, flow, thresh, cap, gain;
+  double sigma, flow, thresh, compact, cap, gain;
   std::string varname, cellfile;
   int ivar;
 

@@ -54,6 +54,9 @@ CASES = {
     "lj_melt_thresh_initial": (LJ_MELT, "vd3 init random 17",
                                "fix b all vd3/balance 10 sigma 0.5 flow 1.0 thresh 1.02 "
                                "iterations 3 initial 20", THERMO, 1e-8),
+    "lj_2d_compact": (LJ_2D, "vd3 init random 5",
+                      "fix b all vd3/balance 10 sigma 0.7 scale distance gain 0.5 iterations 5 "
+                      "thresh 1.02 compact 0.3", THERMO, 1e-8),
 }
 
 

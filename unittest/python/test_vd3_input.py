@@ -23,6 +23,7 @@ def _error(res):
     (LJ_MELT + "vd3\nfix b all vd3/balance 10 flow 1.2\n", "flow must be in [0,1], not 1.2"),
     (LJ_MELT + "vd3\nfix b all vd3/balance 10 thresh 0.9\n", "thresh must be >= 1, not 0.9"),
     (LJ_MELT + "vd3\nfix b all vd3/balance 10 initial -1\n", "initial must be >= 0, not -1"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance 10 compact 1.5\n", "compact must be in [0,1], not 1.5"),
     (LJ_MELT + "fix b all vd3/balance 10\n", "needs the vd3 decomposition"),
     ("units lj\nvd3\n", "The vd3 command comes before the simulation box"),
     (BOX_ONLY + "vd3\n", "The vd3 command needs atoms"),
