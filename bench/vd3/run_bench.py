@@ -18,13 +18,15 @@ from csph_vd3.runner import run_lammps
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "results"
 METHODS = ["brick", "rcb", "rcbtime", "vd3flow", "vd3bal", "vd3flowwall", "vd3balwall", "vd3iter",
-           "vd3tol"]
+           "vd3tol", "vd3compact", "vd3compactwall"]
 LABEL = {"brick": "brick (static)", "rcb": "tiled + balance rcb (neigh)",
          "rcbtime": "tiled + balance rcb (time)", "vd3flow": "VD3 sigma=0 (flow only)",
          "vd3bal": "VD3 sigma=0.7 (count)", "vd3flowwall": "VD3 images no, sigma=0",
          "vd3balwall": "VD3 images no, sigma=0.7 (count)",
          "vd3iter": "VD3 sigma=0.7 (count), 5 iterations",
-         "vd3tol": "VD3 sigma=0.7 (count), 5 iterations, initial 50, thresh 1.03"}
+         "vd3tol": "VD3 sigma=0.7 (count), 5 iterations, initial 50, thresh 1.03",
+         "vd3compact": "VD3 as above + compact 0.15",
+         "vd3compactwall": "VD3 images no, as above + compact 0.15"}
 STEADY = 6    # 'after the start': intervals of 100 steps from step 600 on
 PROBLEMS = ["expand", "blast"]
 

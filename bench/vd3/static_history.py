@@ -13,7 +13,7 @@ OUT = Path(__file__).resolve().parent / "results"
 CASES = [("3-d fcc LJ, periodic, 4 ranks", LJ_SOLID, BUNCHED_4, 4, "", 400),
          ("3-d fcc LJ, periodic, 4 ranks, power cells", LJ_SOLID, BUNCHED_4, 4, "power yes", 400),
          ("2-d LJ, walls, 8 ranks", LJ_WALLS_2D, BUNCHED_2D_8, 8, "scale distance", 600),
-         ("2-d LJ, walls, 8 ranks, power cells", LJ_WALLS_2D, BUNCHED_2D_8, 8, "scale distance power yes", 600)]
+         ("2-d LJ, walls, 8 ranks, power cells", LJ_WALLS_2D, BUNCHED_2D_8, 8, "scale distance power yes", 2000)]
 
 
 def main():

@@ -386,6 +386,13 @@ int FixVD3Balance::balance_shift(const VD3::Cell &cell, const std::vector<double
 {
   const int me = comm->me;
   const double rc = neighbor->cutneighmax;
+  // power cells: a face moves by the weight change over twice the generator distance, so a
+  // shift limited by that distance stalls bunched generators; the cell size limits it instead
+  double size = 0.0;
+  if (power) {
+    const VD3::Box &box = vd3()->box();
+    size = box.dimension == 2 ? std::sqrt(cell.volume / box.prd[2]) : std::cbrt(cell.volume);
+  }
   int nface = 0;
   for (const auto &f : cell.faces) {
     if (f.nbr < 0 || f.nbr == me) continue;
@@ -398,8 +405,9 @@ int FixVD3Balance::balance_shift(const VD3::Cell &cell, const std::vector<double
     if (r <= 0.0) continue;
     const double lsum2 = load[f.nbr] + load[me];
     const double rel = lsum2 > 0.0 ? (load[f.nbr] - load[me]) / lsum2 : 0.0;
-    double step = gain * rel * (scale_distance ? r : rc);
-    step = std::max(-cap * r, std::min(cap * r, step));
+    const double len = power ? size : r;
+    double step = gain * rel * (scale_distance ? len : rc);
+    step = std::max(-cap * len, std::min(cap * len, step));
     for (int k = 0; k < 3; k++) dg[k] += step * e[k] / r;
     dw += 2.0 * r * step;
     nface++;

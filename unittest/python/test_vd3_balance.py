@@ -236,3 +236,16 @@ def test_initial_and_thresh_static_solid(run, tmp_path):
     assert all(r["f_b[2]"] == 0 for r in rows), rows        # inside thresh: no migration
     assert second[-1]["f_b[5]"] == 1 + 20 + 10
     assert second[-1]["PotEng"] == pytest.approx(first[0]["PotEng"], abs=1e-12)
+
+
+def test_power_cells_leave_a_bunched_2d_start(run, tmp_path):
+    # power cells: face shifts scale with the cell size, not with the (small) distance between
+    # bunched generators; before, the imbalance stayed at 6.4 after 60 moves (measured)
+    (tmp_path / "gens.txt").write_text(BUNCHED_2D_8)
+    res = run(balanced_run(LJ_WALLS_2D, "scale distance power yes", steps=600), nprocs=8,
+              cwd=tmp_path)
+    assert res.ok, res.stdout[-3000:]
+    hist = [r["f_b"] for r in res.thermo[-1]][1:]
+    assert hist[0] > 6.0
+    assert max(hist[-5:]) < 2.0, hist                      # measured 1.50 at move 60
+    assert all(b <= a * 1.05 for a, b in zip(hist[::10], hist[10::10])), hist
