@@ -48,8 +48,8 @@ static const char *const LIMITER_NAMES[] = {"none", "minmod", "vanleer"};
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
-    comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), grad(nullptr), pk(nullptr), rates(nullptr),
-    hatom(nullptr), eta(0.0),
+    comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), ngrad(NGRAD), grad(nullptr), pk(nullptr),
+    rates(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), hatom(nullptr), eta(0.0),
     knorm(0.0), dimension(3)
 {
   restartinfo = 1;
@@ -77,6 +77,8 @@ PairCSPH::~PairCSPH()
   memory->destroy(pk);
   memory->destroy(rates);
   memory->destroy(hatom);
+  memory->destroy(nbj);
+  memory->destroy(nbd);
 }
 
 void PairCSPH::allocate()
@@ -186,6 +188,7 @@ void PairCSPH::init_style()
   if (eta > 0.0 && hub->summation())
     error->all(FLERR, "Pair csph h adaptive requires fix csph density continuity");
   dimension = domain->dimension;
+  ngrad = dimension == 3 ? NGRAD : 7;
   if (kernel == WENDLAND_C2) knorm = Kernel<WENDLAND_C2>::norm(dimension);
   if (kernel == WENDLAND_C4) knorm = Kernel<WENDLAND_C4>::norm(dimension);
   if (kernel == CUBIC) knorm = Kernel<CUBIC>::norm(dimension);
@@ -217,7 +220,7 @@ void PairCSPH::grow_grad()
   if (eta > 0.0) memory->grow(hatom, nmax_grad, "csph:h");
   if (order == 2) {
     memory->destroy(grad);
-    memory->create(grad, nmax_grad, NGRAD, "csph:grad");
+    memory->create(grad, (bigint) nmax_grad * ngrad, "csph:grad");
   }
 }
 
@@ -227,7 +230,8 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
   (eta > 0.0 ? (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | F_HVAR | D>              \
                        : &PairCSPH::eval<R, S, K, F_HVAR | D>)                        \
              : (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | D> : &PairCSPH::eval<R, S, K, D>))
-#define CSPH_E(R, S, K) (dri ? CSPH_F(R, S, K, F_DRIEMANN) : CSPH_F(R, S, K, 0))
+#define CSPH_D(R, S, K, D) (dimension == 2 ? CSPH_F(R, S, K, F_2D | D) : CSPH_F(R, S, K, D))
+#define CSPH_E(R, S, K) (dri ? CSPH_D(R, S, K, F_DRIEMANN) : CSPH_D(R, S, K, 0))
 #define CSPH_K(R, S)                                                         \
   (kernel == WENDLAND_C2 ? CSPH_E(R, S, WENDLAND_C2)                         \
                          : (kernel == WENDLAND_C4 ? CSPH_E(R, S, WENDLAND_C4) \
@@ -245,6 +249,7 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
 #undef CSPH_S
 #undef CSPH_K
 #undef CSPH_E
+#undef CSPH_D
 #undef CSPH_F
 }
 
@@ -292,11 +297,26 @@ void PairCSPH::compute(int eflag, int vflag)
       for (int i = 0; i < nall; i++) hatom[i] = h_particle(type[i], pk[i][PM], rho[i]);
     if (nall) memset(&rates[0][0], 0, sizeof(double) * 2 * nall);
   }
+  int maxneigh = 0;
+  for (int ii = 0; ii < list->inum; ii++)
+    maxneigh = MAX(maxneigh, list->numneigh[list->ilist[ii]]);
+  if (maxneigh > nbcap) {
+    nbcap = maxneigh;
+    memory->destroy(nbj);
+    memory->destroy(nbd);
+    memory->create(nbj, nbcap, "csph:nbj");
+    memory->create(nbd, (bigint) NB_FIELDS * nbcap, "csph:nbd");
+  }
   if (order == 2) {
-    const bool hv = eta > 0.0;
-    if (kernel == WENDLAND_C2) hv ? gradients<WENDLAND_C2, 1>() : gradients<WENDLAND_C2, 0>();
-    if (kernel == WENDLAND_C4) hv ? gradients<WENDLAND_C4, 1>() : gradients<WENDLAND_C4, 0>();
-    if (kernel == CUBIC) hv ? gradients<CUBIC, 1>() : gradients<CUBIC, 0>();
+    const int fl = (eta > 0.0 ? F_HVAR : 0) | (dimension == 2 ? F_2D : 0);
+#define CSPH_G(K)                                                                  \
+  (fl == 0 ? gradients<K, 0>()                                                     \
+           : fl == F_HVAR ? gradients<K, F_HVAR>()                                 \
+                          : fl == F_2D ? gradients<K, F_2D>() : gradients<K, F_HVAR | F_2D>())
+    if (kernel == WENDLAND_C2) CSPH_G(WENDLAND_C2);
+    if (kernel == WENDLAND_C4) CSPH_G(WENDLAND_C4);
+    if (kernel == CUBIC) CSPH_G(CUBIC);
+#undef CSPH_G
   }
 
   (this->*select_loop(hub->energy_equation()))();
@@ -365,78 +385,137 @@ template <int KERNEL> void PairCSPH::density_sum()
 }
 
 /* ----------------------------------------------------------------------
-   particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of rho, P, c, v
+   the in-range neighbours of i into the nb arrays, with their geometry; returns their number.
+   The scan stores every entry and advances only on the in-range ones (no branch on data);
+   list order is kept, so sums come out as with a plain loop over the list.
 ------------------------------------------------------------------------- */
 
-template <int KERNEL, int HVAR> void PairCSPH::gradients()
+template <int KERNEL, int FLAGS> int PairCSPH::gather(int i)
 {
-  double **x = atom->x;
+  constexpr bool HVAR = (FLAGS & F_HVAR) != 0;
+  constexpr bool D3 = (FLAGS & F_2D) == 0;
+  const double *x0 = atom->x[0];
   const int *type = atom->type;
+  const int itype = type[i];
+  const double *cut = cutsq[itype];
+  const double *ha = hatom;
+  const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
+  const double hai = HVAR ? ha[i] : 0.0;
+  const int *jlist = list->firstneigh[i];
+  const int jnum = list->numneigh[i];
+  int *bj = nbj;
+  double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
+  double *br = nbd + NB_R * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
+  double *bh = nbd + NB_H * nbcap;
+  // scan: keep j and r^2 of the entries in range
+  int n = 0;
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double dx = x0[3 * j] - xi, dy = x0[3 * j + 1] - yi;
+    const double rsq = D3 ? dx * dx + dy * dy + (x0[3 * j + 2] - zi) * (x0[3 * j + 2] - zi)
+                          : dx * dx + dy * dy;
+    bj[n] = j;
+    br[n] = rsq;
+    bool in = rsq < cut[type[j]];
+    if (HVAR) {
+      const double hij = 0.5 * (hai + ha[j]);
+      bh[n] = hij;
+      in = in & (rsq < 4.0 * hij * hij);
+    }
+    n += in;
+  }
+  // geometry and kernel gradient of the pairs in range
+  const double *hinv_i = hinv[itype];
+  const double *gnorm_i = gnorm[itype];
+  for (int k = 0; k < n; k++) {
+    const int j = bj[k];
+    const double r = std::sqrt(br[k]);
+    double hi, gn;
+    if (HVAR) {
+      hi = 1.0 / bh[k];
+      gn = knorm * hi * hi * hi;
+      if (D3) gn *= hi;
+    } else {
+      const int jtype = type[j];
+      hi = hinv_i[jtype];
+      gn = gnorm_i[jtype];
+    }
+    bdx[k] = x0[3 * j] - xi;
+    bdy[k] = x0[3 * j + 1] - yi;
+    if (D3) bdz[k] = x0[3 * j + 2] - zi;
+    br[k] = r;
+    bri[k] = 1.0 / r;
+    bg[k] = gn * Kernel<KERNEL>::g(r * hi);
+  }
+  return n;
+}
+
+/* ----------------------------------------------------------------------
+   particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of rho, P, v
+------------------------------------------------------------------------- */
+
+template <int KERNEL, int FLAGS> void PairCSPH::gradients()
+{
+  constexpr bool D3 = (FLAGS & F_2D) == 0;
+  constexpr int NG = D3 ? NGRAD : 7;
+  // offsets: grad rho, grad P, symmetric grad v
+  constexpr int GR = 0, GP = D3 ? 3 : 2, GV = D3 ? 6 : 4;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton = force->newton_pair;
-  if (nall) memset(&grad[0][0], 0, sizeof(double) * NGRAD * nall);
-  bigint npairs = 0;
-  for (int ii = 0; ii < list->inum; ii++) npairs += list->numneigh[list->ilist[ii]];
-  if ((bigint) geom.size() < 3 * npairs) geom.resize(3 * npairs);
-  double *gcache = geom.data();
+  double *gf = grad;
+  const double *q0 = pk[0];
+  if (nall) memset(gf, 0, sizeof(double) * NG * nall);
+  const int *bj = nbj;
+  const double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
+  const double *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    const int itype = type[i];
-    const double *qi = pk[i];
+    const double *qi = q0 + NPACK * i;
     const double voli = qi[PM] * qi[PRINV];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double f0[5] = {qi[PRHO], qi[PP], qi[PV], qi[PV + 1], qi[PV + 2]};
-    const int *jlist = list->firstneigh[i];
-    double gi[NGRAD] = {0.0};
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      const double dx = x[j][0] - xi, dy = x[j][1] - yi, dz = x[j][2] - zi;
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      double *gc3 = gcache;
-      gcache += 3;
-      gc3[0] = 0.0;
-      if (rsq >= cutsq[itype][jtype]) continue;
-      double hi, gn;
-      if (!pair_kernel<HVAR>(i, j, itype, jtype, rsq, hi, gn)) continue;
-      const double r = std::sqrt(rsq);
-      const double rinv = 1.0 / r;
-      const double G = gn * Kernel<KERNEL>::g(r * hi);
-      gc3[0] = G;
-      gc3[1] = rinv;
-      gc3[2] = r;
+    const double rhoi = qi[PRHO], pi = qi[PP], vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
+    double gi[NG] = {0.0};
+    const int n = gather<KERNEL, FLAGS>(i);
+    for (int k = 0; k < n; k++) {
+      const int j = bj[k];
       // G/r times (x_j - x_i) = grad_i W_ij
-      const double gr = G * rinv;
-      const double gw[3] = {gr * dx, gr * dy, gr * dz};
-      const double *qj = pk[j];
+      const double gr = bg[k] * bri[k];
+      const double gx = gr * bdx[k], gy = gr * bdy[k], gz = D3 ? gr * bdz[k] : 0.0;
+      const double *qj = q0 + NPACK * j;
       const double volj = qj[PM] * qj[PRINV];
-      const double drh = qj[PRHO] - f0[0], dp = qj[PP] - f0[1];
-      const double dvx = qj[PV] - f0[2], dvy = qj[PV + 1] - f0[3], dvz = qj[PV + 2] - f0[4];
-      const double gij[NGRAD] = {drh * gw[0],
-                                 drh * gw[1],
-                                 drh * gw[2],
-                                 dp * gw[0],
-                                 dp * gw[1],
-                                 dp * gw[2],
-                                 dvx * gw[0],
-                                 dvy * gw[1],
-                                 dvz * gw[2],
-                                 0.5 * (dvx * gw[1] + dvy * gw[0]),
-                                 0.5 * (dvx * gw[2] + dvz * gw[0]),
-                                 0.5 * (dvy * gw[2] + dvz * gw[1])};
-      for (int k = 0; k < NGRAD; k++) gi[k] += volj * gij[k];
+      const double drh = qj[PRHO] - rhoi, dp = qj[PP] - pi;
+      const double dvx = qj[PV] - vxi, dvy = qj[PV + 1] - vyi;
+      double gij[NG];
+      gij[GR] = drh * gx;
+      gij[GR + 1] = drh * gy;
+      gij[GP] = dp * gx;
+      gij[GP + 1] = dp * gy;
+      gij[GV] = dvx * gx;
+      gij[GV + 1] = dvy * gy;
+      if constexpr (D3) {
+        const double dvz = qj[PV + 2] - vzi;
+        gij[GR + 2] = drh * gz;
+        gij[GP + 2] = dp * gz;
+        gij[GV + 2] = dvz * gz;
+        gij[GV + 3] = 0.5 * (dvx * gy + dvy * gx);
+        gij[GV + 4] = 0.5 * (dvx * gz + dvz * gx);
+        gij[GV + 5] = 0.5 * (dvy * gz + dvz * gy);
+      } else {
+        gij[GV + 2] = 0.5 * (dvx * gy + dvy * gx);
+      }
+      for (int a = 0; a < NG; a++) gi[a] += volj * gij[a];
       if (newton || j < nlocal) {
         // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
-        double *gj = grad[j];
-        for (int k = 0; k < NGRAD; k++) gj[k] += voli * gij[k];
+        double *gj = gf + NG * j;
+        for (int a = 0; a < NG; a++) gj[a] += voli * gij[a];
       }
     }
-    for (int k = 0; k < NGRAD; k++) grad[i][k] += gi[k];
+    double *g = gf + NG * i;
+    for (int a = 0; a < NG; a++) g[a] += gi[a];
   }
   comm_mode = COMM_GRAD;
-  if (newton) comm->reverse_comm(this, NGRAD);
-  comm->forward_comm(this, NGRAD);
+  if (newton) comm->reverse_comm(this, NG);
+  comm->forward_comm(this, NG);
 }
 
 /* ----------------------------------------------------------------------
@@ -462,52 +541,43 @@ template <> inline double limit<PairCSPH::VANLEER>(double s, double d)
 
 template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
 {
-  double **x = atom->x;
-  double **f = atom->f;
+  constexpr bool D3 = (FLAGS & F_2D) == 0;
+  constexpr int NG = D3 ? NGRAD : 7;
+  constexpr int GR = 0, GP = D3 ? 3 : 2, GV = D3 ? 6 : 4;
+  double *f0 = atom->f[0];
+  double *r0 = rates[0];
+  const double *q0 = pk[0];
+  const double *gf = grad;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton = force->newton_pair;
   const double *s_type = hub->shock_s().data();
   const double *pfloor = hub->p_floor().data();
   const Gas *gas = hub->gas_type().data();
+  const int *bj = nbj;
+  const double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
+  const double *br = nbd + NB_R * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
 
-  const double *gcache = geom.data();
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double *qi = pk[i];
+    const double *qi = q0 + NPACK * i;
     const double vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
     const double rhoi = qi[PRHO], pi = qi[PP], ci = qi[PC], rhoinvi = qi[PRINV];
     const double mi = qi[PM];
-    const int *jlist = list->firstneigh[i];
+    const double *gi = RECON != FIRST ? gf + NG * i : nullptr;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
+    const int n = gather<KERNEL, FLAGS>(i);
 
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+    for (int k = 0; k < n; k++) {
+      const int j = bj[k];
       const int jtype = type[j];
-      const double dx = x[j][0] - xi, dy = x[j][1] - yi, dz = x[j][2] - zi;
-      double r, rinv, G;
-      if constexpr (RECON != FIRST) {
-        const double *gc3 = gcache;
-        gcache += 3;
-        G = gc3[0];
-        if (G == 0.0) continue;
-        rinv = gc3[1];
-        r = gc3[2];
-      } else {
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        if (rsq >= cutsq[itype][jtype]) continue;
-        double hi, gn;
-        if (!pair_kernel<FLAGS & F_HVAR>(i, j, itype, jtype, rsq, hi, gn)) continue;
-        r = std::sqrt(rsq);
-        rinv = 1.0 / r;
-        G = gn * Kernel<KERNEL>::g(r * hi);
-      }
-      const double ex = dx * rinv, ey = dy * rinv, ez = dz * rinv;
-      const double *qj = pk[j];
-      const double ui = vxi * ex + vyi * ey + vzi * ez;
-      const double uj = qj[PV] * ex + qj[PV + 1] * ey + qj[PV + 2] * ez;
+      const double rinv = bri[k], G = bg[k];
+      const double ex = bdx[k] * rinv, ey = bdy[k] * rinv, ez = D3 ? bdz[k] * rinv : 0.0;
+      const double *qj = q0 + NPACK * j;
+      const double ui = D3 ? vxi * ex + vyi * ey + vzi * ez : vxi * ex + vyi * ey;
+      const double uj = D3 ? qj[PV] * ex + qj[PV + 1] * ey + qj[PV + 2] * ez
+                           : qj[PV] * ex + qj[PV + 1] * ey;
       const double rhoj = qj[PRHO], pj = qj[PP], cj = qj[PC];
 
       State L{rhoi, ui, pi, ci}, R{rhoj, uj, pj, cj};
@@ -515,21 +585,36 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       if constexpr (RECON != FIRST) {
         // reconstruct rho, u, P to the pair midpoint (c stays the particle's); keep first
         // order if non-physical
-        const double hr = 0.5 * r;
-        const double *gi = grad[i], *gj = grad[j];
+        const double hr = 0.5 * br[k];
+        const double *gj = gf + NG * j;
+        double sri, srj, spi, spj, si, sj;
+        if constexpr (D3) {
+          sri = gi[GR] * ex + gi[GR + 1] * ey + gi[GR + 2] * ez;
+          srj = gj[GR] * ex + gj[GR + 1] * ey + gj[GR + 2] * ez;
+          spi = gi[GP] * ex + gi[GP + 1] * ey + gi[GP + 2] * ez;
+          spj = gj[GP] * ex + gj[GP + 1] * ey + gj[GP + 2] * ez;
+          // e.grad(v).e from the symmetric part
+          const double exx = ex * ex, eyy = ey * ey, ezz = ez * ez;
+          const double exy = 2.0 * ex * ey, exz = 2.0 * ex * ez, eyz = 2.0 * ey * ez;
+          si = gi[GV] * exx + gi[GV + 1] * eyy + gi[GV + 2] * ezz + gi[GV + 3] * exy +
+              gi[GV + 4] * exz + gi[GV + 5] * eyz;
+          sj = gj[GV] * exx + gj[GV + 1] * eyy + gj[GV + 2] * ezz + gj[GV + 3] * exy +
+              gj[GV + 4] * exz + gj[GV + 5] * eyz;
+        } else {
+          sri = gi[GR] * ex + gi[GR + 1] * ey;
+          srj = gj[GR] * ex + gj[GR + 1] * ey;
+          spi = gi[GP] * ex + gi[GP + 1] * ey;
+          spj = gj[GP] * ex + gj[GP + 1] * ey;
+          const double exx = ex * ex, eyy = ey * ey, exy = 2.0 * ex * ey;
+          si = gi[GV] * exx + gi[GV + 1] * eyy + gi[GV + 2] * exy;
+          sj = gj[GV] * exx + gj[GV + 1] * eyy + gj[GV + 2] * exy;
+        }
         const double dr = 0.5 * (rhoj - rhoi);
-        const double rl = rhoi + limit<RECON>(hr * (gi[0] * ex + gi[1] * ey + gi[2] * ez), dr);
-        const double rr = rhoj - limit<RECON>(hr * (gj[0] * ex + gj[1] * ey + gj[2] * ez), dr);
+        const double rl = rhoi + limit<RECON>(hr * sri, dr);
+        const double rr = rhoj - limit<RECON>(hr * srj, dr);
         const double dp = 0.5 * (pj - pi);
-        const double pl = pi + limit<RECON>(hr * (gi[3] * ex + gi[4] * ey + gi[5] * ez), dp);
-        const double pr = pj - limit<RECON>(hr * (gj[3] * ex + gj[4] * ey + gj[5] * ez), dp);
-        // e.grad(v).e from the symmetric part
-        const double exx = ex * ex, eyy = ey * ey, ezz = ez * ez;
-        const double exy = 2.0 * ex * ey, exz = 2.0 * ex * ez, eyz = 2.0 * ey * ez;
-        const double si = gi[6] * exx + gi[7] * eyy + gi[8] * ezz + gi[9] * exy + gi[10] * exz +
-            gi[11] * eyz;
-        const double sj = gj[6] * exx + gj[7] * eyy + gj[8] * ezz + gj[9] * exy + gj[10] * exz +
-            gj[11] * eyz;
+        const double pl = pi + limit<RECON>(hr * spi, dp);
+        const double pr = pj - limit<RECON>(hr * spj, dp);
         const double du = 0.5 * (uj - ui);
         const double ul = ui + limit<RECON>(hr * si, du);
         const double ur = uj - limit<RECON>(hr * sj, du);
@@ -548,7 +633,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       const double fp = w * mi * mj * ps;
       fxi -= fp * ex;
       fyi -= fp * ey;
-      fzi -= fp * ez;
+      if (D3) fzi -= fp * ez;
       // volume rate: the impedance-weighted mean normal velocity (default: u* without its
       // pressure term (P_i - P_j)/(Z_i + Z_j), a pressure Laplacian that decompresses shocked
       // matter; equal impedances give the pair mean, at a dense-light interface the dense side's
@@ -563,18 +648,21 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       drhoi += w * rhoi * rhoi * mj * (ui - uc);
       if (FLAGS & F_ENERGY) dei -= w * mj * ps * us;
       if (newton || j < nlocal) {
-        f[j][0] += fp * ex;
-        f[j][1] += fp * ey;
-        f[j][2] += fp * ez;
-        rates[j][0] += w * rhoj * rhoj * mi * (uc - uj);
-        if (FLAGS & F_ENERGY) rates[j][1] += w * mi * ps * us;
+        double *fj = f0 + 3 * j;
+        fj[0] += fp * ex;
+        fj[1] += fp * ey;
+        if (D3) fj[2] += fp * ez;
+        double *rj = r0 + 2 * j;
+        rj[0] += w * rhoj * rhoj * mi * (uc - uj);
+        if (FLAGS & F_ENERGY) rj[1] += w * mi * ps * us;
       }
     }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    f[i][2] += fzi;
-    rates[i][0] += drhoi;
-    if (FLAGS & F_ENERGY) rates[i][1] += dei;
+    double *fi = f0 + 3 * i;
+    fi[0] += fxi;
+    fi[1] += fyi;
+    if (D3) fi[2] += fzi;
+    r0[2 * i] += drhoi;
+    if (FLAGS & F_ENERGY) r0[2 * i + 1] += dei;
   }
 }
 
@@ -684,7 +772,7 @@ int PairCSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list[k];
-    for (int a = 0; a < NGRAD; a++) buf[m++] = grad[j][a];
+    for (int a = 0; a < ngrad; a++) buf[m++] = grad[ngrad * j + a];
   }
   return m;
 }
@@ -693,7 +781,7 @@ void PairCSPH::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    for (int a = 0; a < NGRAD; a++) grad[i][a] = buf[m++];
+    for (int a = 0; a < ngrad; a++) grad[ngrad * i + a] = buf[m++];
   }
 }
 
@@ -708,7 +796,7 @@ int PairCSPH::pack_reverse_comm(int n, int first, double *buf)
     } else if (comm_mode == COMM_RHO) {
       buf[m++] = rho[i];
     } else {
-      for (int a = 0; a < NGRAD; a++) buf[m++] = grad[i][a];
+      for (int a = 0; a < ngrad; a++) buf[m++] = grad[ngrad * i + a];
     }
   }
   return m;
@@ -726,7 +814,7 @@ void PairCSPH::unpack_reverse_comm(int n, int *list, double *buf)
     } else if (comm_mode == COMM_RHO) {
       rho[j] += buf[m++];
     } else {
-      for (int a = 0; a < NGRAD; a++) grad[j][a] += buf[m++];
+      for (int a = 0; a < ngrad; a++) grad[ngrad * j + a] += buf[m++];
     }
   }
 }
@@ -808,6 +896,7 @@ void PairCSPH::read_restart(FILE *fp)
 
 double PairCSPH::memory_usage()
 {
-  return (double) nmax_grad * NGRAD * sizeof(double) + (double) nmax_pack * (NPACK + 2) * sizeof(double) +
-      geom.capacity() * sizeof(double);
+  return (order == 2 ? (double) nmax_grad * ngrad * sizeof(double) : 0.0) +
+      (double) nmax_pack * (NPACK + 2) * sizeof(double) +
+      (double) nbcap * (NB_FIELDS * sizeof(double) + sizeof(int));
 }

@@ -61,17 +61,24 @@ class PairCSPH : public Pair {
 
   int comm_mode;
   int nmax_grad, nmax_pack;
-  // particle gradients (order 2), one row per atom: [0,3) grad rho, [3,6) grad P, [6,12) the
-  // symmetric part of grad v (xx yy zz xy xz yz): only e.grad(v).e enters the reconstruction
+  // particle gradients (order 2), ngrad per atom (flat, stride ngrad): grad rho, grad P, then
+  // the symmetric part of grad v (3-D: xx yy zz xy xz yz, 2-D: xx yy xy): only e.grad(v).e
+  // enters the reconstruction
   static constexpr int NGRAD = 12;
-  double **grad;
+  int ngrad;
+  double *grad;
   // per-atom inputs of the pair loops in one cache line: vx vy vz rho P c 1/rho m
   enum { PV = 0, PRHO = 3, PP = 4, PC = 5, PRINV = 6, PM = 7, NPACK = 8 };
   double **pk;
   double **rates;    // per-atom drho/dt, dE/dt accumulated by the pair (local + ghost)
-  // order 2: (G, 1/r, r) of every neighbour-list entry from the gradient pass (G = 0 out of
-  // range), reused by the flux pass
-  std::vector<double> geom;
+  // the in-range neighbours of the particle being processed, as arrays (refilled for every i,
+  // so they stay in L1): the range test is branch-free and the pair loops run over pairs that
+  // interact only. Rows of nbcap: dx dy dz r 1/r G h_ij
+  enum { NB_DX = 0, NB_DY, NB_DZ, NB_R, NB_RINV, NB_G, NB_H, NB_FIELDS };
+  int nbcap;
+  int *nbj;
+  double *nbd;
+  template <int KERNEL, int FLAGS> int gather(int i);
   double *hatom;     // per-particle smoothing length (h adaptive)
   double eta;        // h = eta (m/rho)^(1/d), capped by the pair_coeff h; 0 = fixed h
   double knorm;      // kernel normalisation A_d
@@ -92,11 +99,12 @@ class PairCSPH : public Pair {
   WallLoop select_wall_loop(bool energy) const;
   void grow_grad();
   // FLAGS: bit 0 = energy equation, bit 1 = per-particle smoothing length,
-  // bit 2 = density rate with the Riemann u* (fix csph density riemann) instead of the pair mean
-  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4 };
+  // bit 2 = density rate with the Riemann u* (fix csph density riemann) instead of the pair mean,
+  // bit 3 = 2-D (z is zero for every atom of a 2-D run: no z terms)
+  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8 };
   template <int RECON, int SOLVER, int KERNEL, int FLAGS> void eval();
   template <int KERNEL> void density_sum();
-  template <int KERNEL, int HVAR> void gradients();
+  template <int KERNEL, int FLAGS> void gradients();
   template <int HVAR>
   inline bool pair_kernel(int i, int j, int itype, int jtype, double rsq, double &hi,
                           double &gn) const
