@@ -138,6 +138,23 @@ void CommVD3::rebuild()
       gen[3 * i + k] = vbox.lo[k] + f * vbox.prd[k];
     }
 
+  // generators driven into the same clamped point (several pushed through one wall, or a
+  // file with repeated points) would give cells of no volume: move the later ones apart
+  // along the first free direction, the same way on every rank
+  int free = -1;
+  for (int k = 0; k < vbox.dimension && free < 0; k++)
+    if (k != slab) free = k;
+  for (int i = 1; i < nprocs && free >= 0; i++)
+    for (int j = 0; j < i; j++) {
+      bool same = true;
+      for (int k = 0; k < 3; k++) same = same && std::fabs(genfrac[3 * i + k] - genfrac[3 * j + k]) < 1.0e-9;
+      if (!same) continue;
+      double &f = genfrac[3 * i + free];
+      f += (f < 0.5 ? 1.0e-6 : -1.0e-6) * (i - j);
+      gen[3 * i + free] = vbox.lo[free] + f * vbox.prd[free];
+      j = -1;    // check again against all earlier ones
+    }
+
   VD3::compute_cell(vbox, nprocs, gen.data(), wgt.data(), me, mycell);
 
   // home image of every generator: the one in [L/2, 3L/2), so that atoms are unwrapped

@@ -249,3 +249,38 @@ def test_power_cells_leave_a_bunched_2d_start(run, tmp_path):
     assert hist[0] > 6.0
     assert max(hist[-5:]) < 2.0, hist                      # measured 1.50 at move 60
     assert all(b <= a * 1.05 for a, b in zip(hist[::10], hist[10::10])), hist
+
+
+def test_generators_pushed_into_one_wall_point(run, tmp_path):
+    # brick start 4x1 along x, matter at the x-low wall: the setup moves push three generators
+    # through the wall onto the same clamped point (same y). Cells of no volume crashed the
+    # neighbor build; now the generators are moved apart and the run goes on, atoms intact.
+    deck = """units lj
+atom_style atomic
+dimension 2
+boundary f p p
+lattice hex 0.8
+region box block 0 100 0 24 -0.5 0.5
+create_box 1 box
+region slab block 0 25 0 24 -0.5 0.5
+create_atoms 1 region slab
+mass 1 1.0
+velocity all create 1.5 87287 loop geom
+pair_style lj/cut 2.5
+pair_coeff 1 1 1.0 1.0 2.5
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all nve
+fix 2 all enforce2d
+fix 3 all wall/reflect xlo EDGE xhi EDGE
+timestep 0.004
+vd3 init centres
+fix bal all vd3/balance 100 sigma 0.7 load count scale distance gain 0.5 iterations 5 initial 50
+""" + tag_dump(100) + "thermo_style custom step pe f_bal f_bal[7]\nthermo 100\nrun 1000\n"
+    res = run("processors 4 1 1\n" + deck, nprocs=4, cwd=tmp_path)
+    assert res.ok, res.stdout[-3000:] + res.stderr[-2000:]
+    rows = res.thermo[-1]
+    assert rows[-1]["f_bal"] < 1.2, rows                   # measured 1.06 at step 1000
+    n = len(read_tags(tmp_path / "tags.dump")[0])
+    for snap in read_tags(tmp_path / "tags.dump"):
+        assert snap == list(range(1, n + 1))
