@@ -36,6 +36,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::CSPH;
@@ -297,6 +298,16 @@ void PairCSPH::compute(int eflag, int vflag)
       for (int i = 0; i < nall; i++) hatom[i] = h_particle(type[i], pk[i][PM], rho[i]);
     if (nall) memset(&rates[0][0], 0, sizeof(double) * 2 * nall);
   }
+  // types whose pairs all have one cut-off and one h: their range scan skips the type of j
+  const int ntypes = atom->ntypes;
+  type_uniform.assign(ntypes + 1, 0);
+  for (int t = 1; t <= ntypes; t++) {
+    bool same = true;
+    for (int u = 1; u <= ntypes; u++)
+      same = same && cutsq[t][u] == cutsq[t][t] && hinv[t][u] == hinv[t][t] &&
+          gnorm[t][u] == gnorm[t][t];
+    type_uniform[t] = same;
+  }
   int maxneigh = 0;
   for (int ii = 0; ii < list->inum; ii++)
     maxneigh = MAX(maxneigh, list->numneigh[list->ilist[ii]]);
@@ -407,23 +418,32 @@ template <int KERNEL, int FLAGS> int PairCSPH::gather(int i)
   double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
   double *br = nbd + NB_R * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
   double *bh = nbd + NB_H * nbcap;
-  // scan: keep j and r^2 of the entries in range
+  // scan: keep j and r^2 of the entries in range. If every type pair of itype has the same
+  // cut-off and h (one material, or equal h), the type of j is not needed at all.
+  const bool uniform = type_uniform[itype];
+  const double cut0 = cut[itype];
   int n = 0;
-  for (int jj = 0; jj < jnum; jj++) {
-    const int j = jlist[jj] & NEIGHMASK;
-    const double dx = x0[3 * j] - xi, dy = x0[3 * j + 1] - yi;
-    const double rsq = D3 ? dx * dx + dy * dy + (x0[3 * j + 2] - zi) * (x0[3 * j + 2] - zi)
-                          : dx * dx + dy * dy;
-    bj[n] = j;
-    br[n] = rsq;
-    bool in = rsq < cut[type[j]];
-    if (HVAR) {
-      const double hij = 0.5 * (hai + ha[j]);
-      bh[n] = hij;
-      in = in & (rsq < 4.0 * hij * hij);
+  auto scan = [&](auto same) {
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x0[3 * j] - xi, dy = x0[3 * j + 1] - yi;
+      const double rsq = D3 ? dx * dx + dy * dy + (x0[3 * j + 2] - zi) * (x0[3 * j + 2] - zi)
+                            : dx * dx + dy * dy;
+      bj[n] = j;
+      br[n] = rsq;
+      bool in = rsq < (decltype(same)::value ? cut0 : cut[type[j]]);
+      if (HVAR) {
+        const double hij = 0.5 * (hai + ha[j]);
+        bh[n] = hij;
+        in = in & (rsq < 4.0 * hij * hij);
+      }
+      n += in;
     }
-    n += in;
-  }
+  };
+  if (uniform)
+    scan(std::true_type());
+  else
+    scan(std::false_type());
   // geometry and kernel gradient of the pairs in range
   const double *hinv_i = hinv[itype];
   const double *gnorm_i = gnorm[itype];
@@ -436,7 +456,7 @@ template <int KERNEL, int FLAGS> int PairCSPH::gather(int i)
       gn = knorm * hi * hi * hi;
       if (D3) gn *= hi;
     } else {
-      const int jtype = type[j];
+      const int jtype = uniform ? itype : type[j];
       hi = hinv_i[jtype];
       gn = gnorm_i[jtype];
     }
@@ -469,6 +489,8 @@ template <int KERNEL, int FLAGS> void PairCSPH::gradients()
   const int *bj = nbj;
   const double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
   const double *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
+  pair_off.resize(list->inum + 1);
+  bigint off = 0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const double *qi = q0 + NPACK * i;
@@ -512,7 +534,24 @@ template <int KERNEL, int FLAGS> void PairCSPH::gradients()
     }
     double *g = gf + NG * i;
     for (int a = 0; a < NG; a++) g[a] += gi[a];
+    // keep the pairs in range and their geometry for the flux pass
+    pair_off[ii] = off;
+    if ((bigint) pair_j.size() < off + n) {
+      pair_j.resize(2 * (off + n));
+      pair_geom.resize(6 * (off + n));
+    }
+    int *pj = pair_j.data() + off;
+    double *pg = pair_geom.data() + 3 * off;
+    const double *br = nbd + NB_R * nbcap;
+    for (int k = 0; k < n; k++) {
+      pj[k] = bj[k];
+      pg[3 * k] = br[k];
+      pg[3 * k + 1] = bri[k];
+      pg[3 * k + 2] = bg[k];
+    }
+    off += n;
   }
+  pair_off[list->inum] = off;
   comm_mode = COMM_GRAD;
   if (newton) comm->reverse_comm(this, NG);
   comm->forward_comm(this, NG);
@@ -527,9 +566,10 @@ template <int RECON> static inline double limit(double s, double d);
 // the arithmetic
 template <> inline double limit<PairCSPH::MINMOD>(double s, double d)
 {
-  const double as = std::fabs(s), ad = std::fabs(d);
-  const double m = as < ad ? as : ad;
-  return 0.5 * (std::copysign(m, s) + std::copysign(m, d));
+  // the one of smaller magnitude if both have one sign, else 0 (= 0.5 (copysign(m, s) +
+  // copysign(m, d)) with m = min(|s|, |d|), in fewer operations)
+  const double m = std::fabs(s) < std::fabs(d) ? s : d;
+  return s * d > 0.0 ? m : 0.0;
 }
 template <> inline double limit<PairCSPH::VANLEER>(double s, double d)
 {
@@ -557,6 +597,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
   const int *bj = nbj;
   const double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
   const double *br = nbd + NB_R * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
+  const double *x0 = atom->x[0];
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -567,13 +608,39 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     const double mi = qi[PM];
     const double *gi = RECON != FIRST ? gf + NG * i : nullptr;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
-    const int n = gather<KERNEL, FLAGS>(i);
+    // order 2: the pairs in range and (r, 1/r, G) as the gradient pass found them
+    int n;
+    const int *jl = bj;
+    const double *pg = nullptr;
+    const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
+    if constexpr (RECON != FIRST) {
+      n = pair_off[ii + 1] - pair_off[ii];
+      jl = pair_j.data() + pair_off[ii];
+      pg = pair_geom.data() + 3 * pair_off[ii];
+    } else {
+      n = gather<KERNEL, FLAGS>(i);
+    }
 
     for (int k = 0; k < n; k++) {
-      const int j = bj[k];
+      const int j = jl[k];
       const int jtype = type[j];
-      const double rinv = bri[k], G = bg[k];
-      const double ex = bdx[k] * rinv, ey = bdy[k] * rinv, ez = D3 ? bdz[k] * rinv : 0.0;
+      double dx, dy, dz, r, rinv, G;
+      if constexpr (RECON != FIRST) {
+        dx = x0[3 * j] - xi;
+        dy = x0[3 * j + 1] - yi;
+        dz = D3 ? x0[3 * j + 2] - zi : 0.0;
+        r = pg[3 * k];
+        rinv = pg[3 * k + 1];
+        G = pg[3 * k + 2];
+      } else {
+        dx = bdx[k];
+        dy = bdy[k];
+        dz = D3 ? bdz[k] : 0.0;
+        r = br[k];
+        rinv = bri[k];
+        G = bg[k];
+      }
+      const double ex = dx * rinv, ey = dy * rinv, ez = D3 ? dz * rinv : 0.0;
       const double *qj = q0 + NPACK * j;
       const double ui = D3 ? vxi * ex + vyi * ey + vzi * ez : vxi * ex + vyi * ey;
       const double uj = D3 ? qj[PV] * ex + qj[PV + 1] * ey + qj[PV + 2] * ez
@@ -585,7 +652,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       if constexpr (RECON != FIRST) {
         // reconstruct rho, u, P to the pair midpoint (c stays the particle's); keep first
         // order if non-physical
-        const double hr = 0.5 * br[k];
+        const double hr = 0.5 * r;
         const double *gj = gf + NG * j;
         double sri, srj, spi, spj, si, sj;
         if constexpr (D3) {
@@ -898,5 +965,7 @@ double PairCSPH::memory_usage()
 {
   return (order == 2 ? (double) nmax_grad * ngrad * sizeof(double) : 0.0) +
       (double) nmax_pack * (NPACK + 2) * sizeof(double) +
-      (double) nbcap * (NB_FIELDS * sizeof(double) + sizeof(int));
+      (double) nbcap * (NB_FIELDS * sizeof(double) + sizeof(int)) +
+      (double) pair_j.capacity() * sizeof(int) + (double) pair_geom.capacity() * sizeof(double) +
+      (double) pair_off.capacity() * sizeof(bigint);
 }

@@ -14,6 +14,7 @@ PairStyle(csph,PairCSPH);
 #ifndef LMP_PAIR_CSPH_H
 #define LMP_PAIR_CSPH_H
 
+#include "lmptype.h"
 #include "pair.h"
 
 #include <cmath>
@@ -77,8 +78,14 @@ class PairCSPH : public Pair {
   enum { NB_DX = 0, NB_DY, NB_DZ, NB_R, NB_RINV, NB_G, NB_H, NB_FIELDS };
   int nbcap;
   int *nbj;
+  std::vector<char> type_uniform;    // per type: one cut-off and h for all its pairs
   double *nbd;
   template <int KERNEL, int FLAGS> int gather(int i);
+  // order 2: the pairs in range of list entry ii are [pair_off[ii], pair_off[ii+1]) of pair_j,
+  // with (r, 1/r, G) in pair_geom, found by the gradient pass and reused by the flux pass
+  std::vector<bigint> pair_off;
+  std::vector<int> pair_j;
+  std::vector<double> pair_geom;
   double *hatom;     // per-particle smoothing length (h adaptive)
   double eta;        // h = eta (m/rho)^(1/d), capped by the pair_coeff h; 0 = fixed h
   double knorm;      // kernel normalisation A_d
