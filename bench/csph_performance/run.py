@@ -18,6 +18,7 @@ Usage:  build/venv/bin/python bench/csph_performance/run.py [--steps 100] [--ski
 """
 import argparse
 import json
+import os
 import shutil
 import sys
 import tempfile
@@ -83,6 +84,7 @@ def neighbours(stdout):
 
 
 def cost(meth, dim, n, support, steps, nprocs=1):
+    load = os.getloadavg()[0]
     text = gas_input(meth, dim, n, support, steps)
     folder = Path(tempfile.mkdtemp(prefix="csph-perf-"))
     res = run_lammps(text, nprocs=nprocs, cwd=folder, timeout=1200)
@@ -94,11 +96,21 @@ def cost(meth, dim, n, support, steps, nprocs=1):
     wall, _, nsteps, natoms = float(loops[-1][0]), loops[-1][1], int(loops[-1][2]), int(loops[-1][3])
     mem = loop_stats(res.stdout)[4]
     pairs = neighbours(res.stdout)
+    builds = re.findall(r"Neighbor list builds = (\d+)", res.stdout)
     shutil.rmtree(folder, ignore_errors=True)
     return {"method": meth, "dim": dim, "support": support, "particles": natoms, "steps": nsteps,
             "nprocs": nprocs, "wall_s": wall, "us_per_particle_step": 1e6 * wall / (natoms * nsteps),
             "pairs": pairs, "pairs_per_s": pairs * nsteps / wall if wall > 0 else 0.0,
-            "memory_mb_per_rank": mem}
+            "memory_mb_per_rank": mem, "neighbor_builds": int(builds[-1]) if builds else -1,
+            "load_avg": load}
+
+
+def best(runs):
+    """The fastest of repeated runs (the machine is shared), with the spread of all of them."""
+    r = dict(min(runs, key=lambda q: q["wall_s"]))
+    r["us_all"] = [q["us_per_particle_step"] for q in runs]
+    r["wall_all"] = [q["wall_s"] for q in runs]
+    return r
 
 
 def lammps_example_tube():
@@ -127,7 +139,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=100)
     ap.add_argument("--methods", nargs="*", default=list(METHODS))
-    ap.add_argument("--repeat", type=int, default=1,
+    ap.add_argument("--repeat", type=int, default=3,
                     help="run each cost point this many times and keep the fastest (shared machine)")
     ap.add_argument("--skip-tube", action="store_true")
     ap.add_argument("--skip-cost", action="store_true")
@@ -148,8 +160,7 @@ def main():
             for support in (2.4, 4.0):
                 for meth in a.methods:
                     try:
-                        r = min((cost(meth, dim, n, support, a.steps) for _ in range(a.repeat)),
-                                key=lambda q: q["wall_s"])
+                        r = best([cost(meth, dim, n, support, a.steps) for _ in range(a.repeat)])
                     except RunError as err:
                         print(f"[perf] FAILED {err}", flush=True)
                         continue
@@ -168,21 +179,19 @@ def main():
         for meth in ("lammps-sph", "csph-o1-acoustic-cont", "csph-o1-acoustic"):
             try:
                 one = next(r for r in rows if r["method"] == meth and r["dim"] == 3 and r["support"] == 4.0)
-                two = min((cost(meth, 3, 24, 4.0, a.steps, nprocs=2) for _ in range(a.repeat)),
-                          key=lambda q: q["wall_s"])
+                two = best([cost(meth, 3, 24, 4.0, a.steps, nprocs=2) for _ in range(a.repeat)])
             except (RunError, StopIteration):
                 continue
             speed.append({"method": meth, "wall_1": one["wall_s"], "wall_2": two["wall_s"],
-                          "speedup": one["wall_s"] / two["wall_s"]})
+                          "speedup": one["wall_s"] / two["wall_s"], "load_avg": two["load_avg"]})
             print(f"[perf] {meth} 1->2 ranks speed-up {one['wall_s'] / two['wall_s']:.2f}", flush=True)
     if a.speedup_only:
         speed = []
         for meth in ("lammps-sph", "csph-o1-acoustic-cont", "csph-o1-acoustic"):
-            one = min((cost(meth, 3, 24, 4.0, a.steps) for _ in range(a.repeat)), key=lambda q: q["wall_s"])
-            two = min((cost(meth, 3, 24, 4.0, a.steps, nprocs=2) for _ in range(a.repeat)),
-                      key=lambda q: q["wall_s"])
+            one = best([cost(meth, 3, 24, 4.0, a.steps) for _ in range(a.repeat)])
+            two = best([cost(meth, 3, 24, 4.0, a.steps, nprocs=2) for _ in range(a.repeat)])
             speed.append({"method": meth, "wall_1": one["wall_s"], "wall_2": two["wall_s"],
-                          "speedup": one["wall_s"] / two["wall_s"]})
+                          "speedup": one["wall_s"] / two["wall_s"], "load_avg": two["load_avg"]})
             print(f"[perf] {meth} 1->2 ranks speed-up {one['wall_s'] / two['wall_s']:.2f}", flush=True)
         a.skip_tube = True
     tube = old.get("tube", {})
@@ -213,22 +222,30 @@ def main():
         {"cost": rows, "memory": mem_rows, "speedup": speed, "tube": tube}, indent=1))
     md = ["# CSPH performance against LAMMPS SPH", "",
           "Regenerate: `build/venv/bin/python bench/csph_performance/run.py` (serial unless noted; "
-          "2 shared cores, so times carry ~10-30 % noise).", "",
+          "2 cores shared with other jobs: each point is the fastest of `--repeat` runs, the spread "
+          "of all of them is given, and the load average at the time of each fastest run).", "",
           "## Cost per particle-step (periodic gas at rest, fixed dt, LAMMPS loop time)", "",
-          "| dim | support (spacings) | method | particles | us/particle-step | ratio to LAMMPS SPH | pairs/s |",
-          "|---|---|---|---|---|---|---|"]
+          "Like for like: same particles, same support (CSPH h = support/2, kernel support 2h), "
+          "`neighbor 0.25*support bin` and `neigh_modify every 1 delay 0 check yes` for all methods "
+          "(the gas is at rest, so no list is rebuilt in the measured steps: the column 'builds'); "
+          "LAMMPS SPH and CSPH both use half lists with newton on.", "",
+          "| dim | support (spacings) | method | particles | us/particle-step | spread | ratio to LAMMPS SPH | pairs/s | builds | load |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         base = next((b for b in rows if b["method"] == "lammps-sph" and b["dim"] == r["dim"]
                      and b["support"] == r["support"]), None)
         ratio = r["us_per_particle_step"] / base["us_per_particle_step"] if base else float("nan")
+        allus = r.get("us_all", [r["us_per_particle_step"]])
         md.append(f"| {r['dim']} | {r['support']} | {r['method']} | {r['particles']} | "
-                  f"{r['us_per_particle_step']:.3f} | {ratio:.2f} | {r['pairs_per_s']:.3g} |")
+                  f"{r['us_per_particle_step']:.3f} | {min(allus):.3f}-{max(allus):.3f} | {ratio:.2f} | "
+                  f"{r['pairs_per_s']:.3g} | {r.get('neighbor_builds', '')} | {r.get('load_avg', float('nan')):.1f} |")
     md += ["", "## Memory per particle (slope of LAMMPS per-rank memory, 12^3 -> 24^3, support 4)", "",
            "| method | bytes/particle |", "|---|---|"]
     md += [f"| {m['method']} | {m['bytes_per_particle']:.0f} |" for m in mem_rows]
     md += ["", "## 1 -> 2 MPI ranks (3-D 24^3, support 4)", "",
-           "| method | 1 rank (s) | 2 ranks (s) | speed-up |", "|---|---|---|---|"]
-    md += [f"| {s['method']} | {s['wall_1']:.3f} | {s['wall_2']:.3f} | {s['speedup']:.2f} |" for s in speed]
+           "| method | 1 rank (s) | 2 ranks (s) | speed-up | load average |", "|---|---|---|---|---|"]
+    md += [f"| {s['method']} | {s['wall_1']:.3f} | {s['wall_2']:.3f} | {s['speedup']:.2f} | "
+           f"{s.get('load_avg', float('nan')):.1f} |" for s in speed]
     if tube:
         ref = tube["reference"]
         md += ["", "## Shock tube time-to-error (examples/PACKAGES/sph/shock_tube data)", "",

@@ -691,8 +691,26 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
         }
       }
 
-      double ps, us;
-      Riemann<SOLVER>::solve(L, R, s_type[itype], s_type[jtype], gas[itype], gas[jtype], ps, us);
+      double ps, us, uc;
+      // volume rate: the impedance-weighted mean normal velocity (default: u* without its
+      // pressure term (P_i - P_j)/(Z_i + Z_j), a pressure Laplacian that decompresses shocked
+      // matter; equal impedances give the pair mean, at a dense-light interface the dense side's
+      // velocity), or u* itself (density riemann)
+      if constexpr (SOLVER == ACOUSTIC && RECON == FIRST) {
+        // the acoustic solution has the impedances of the volume rate: one division for both
+        const double zi = rhoi * ci, zj = rhoj * cj;
+        const double inv = 1.0 / (zi + zj + DBL_MIN);
+        const double zu = zi * ui + zj * uj;
+        us = (zu + pi - pj) * inv;
+        ps = (zj * pi + zi * pj + zi * zj * (ui - uj)) * inv;
+        uc = zu * inv;
+      } else {
+        Riemann<SOLVER>::solve(L, R, s_type[itype], s_type[jtype], gas[itype], gas[jtype], ps,
+                               us);
+        const double zi = rhoi * ci, zj = rhoj * cj;
+        uc = (zi * ui + zj * uj) / (zi + zj + DBL_MIN);
+      }
+      if constexpr ((FLAGS & F_DRIEMANN) != 0) uc = us;
       if (ps < pf) ps = pf;
 
       const double mj = qj[PM];
@@ -701,17 +719,6 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       fxi -= fp * ex;
       fyi -= fp * ey;
       if (D3) fzi -= fp * ez;
-      // volume rate: the impedance-weighted mean normal velocity (default: u* without its
-      // pressure term (P_i - P_j)/(Z_i + Z_j), a pressure Laplacian that decompresses shocked
-      // matter; equal impedances give the pair mean, at a dense-light interface the dense side's
-      // velocity), or u* itself (density riemann)
-      double uc;
-      if constexpr ((FLAGS & F_DRIEMANN) != 0) {
-        uc = us;
-      } else {
-        const double zi = rhoi * ci, zj = rhoj * cj;
-        uc = (zi * ui + zj * uj) / (zi + zj + DBL_MIN);
-      }
       drhoi += w * rhoi * rhoi * mj * (ui - uc);
       if (FLAGS & F_ENERGY) dei -= w * mj * ps * us;
       if (newton || j < nlocal) {
