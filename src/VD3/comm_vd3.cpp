@@ -900,19 +900,23 @@ void CommVD3::aggregate_reverse(Pack pack, Unpack unpack, int nsize)
     unpack(sendnum[s][ms], sendlist[s][ms], aggsend.data());
   }
 
-  for (std::size_t i = 0; i < sendgroups.size(); i++) {
-    int r, count;
-    MPI_Status status;
-    MPI_Waitany(sendgroups.size(), aggreq.data(), &r, &status);
-    MPI_Get_count(&status, MPI_DOUBLE, &count);
+  // the contributions are summed into the owned atoms: in a fixed order (not as they arrive),
+  // so that a run repeats to the last bit
+  aggstat.resize(sendgroups.size());
+  MPI_Waitall(sendgroups.size(), aggreq.data(), aggstat.data());
+  int start = 0;
+  for (std::size_t r = 0; r < sendgroups.size(); r++) {
     const Group &g = sendgroups[r];
+    const int first = start;
+    start += nsize * g.natoms;
     if (g.natoms == 0) continue;
+    int count;
+    MPI_Get_count(&aggstat[r], MPI_DOUBLE, &count);
     const int per = count / g.natoms;
-    int start = 0;
-    for (int q = 0; q < r; q++) start += nsize * sendgroups[q].natoms;
+    int at = first;
     for (int m = g.first; m < g.last; m++) {
-      unpack(sendnum[0][m], sendlist[0][m], &aggrecv[start]);
-      start += per * sendnum[0][m];
+      unpack(sendnum[0][m], sendlist[0][m], &aggrecv[at]);
+      at += per * sendnum[0][m];
     }
   }
 }

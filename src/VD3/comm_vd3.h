@@ -102,6 +102,7 @@ class CommVD3 : public CommTiled {
   std::vector<Group> sendgroups, recvgroups;
   std::vector<double> aggsend, aggrecv;
   std::vector<MPI_Request> aggreq;
+  std::vector<MPI_Status> aggstat;
   template <class Pack, class Unpack> void aggregate_forward(Pack, Unpack, int);
   template <class Pack, class Unpack> void aggregate_reverse(Pack, Unpack, int);
   void make_groups();
