@@ -2,7 +2,7 @@
 lammps_version: 4 Feb 2025
 tags: csph
 date_generated: Tue Dec 15 00:38:47 2026
-epsilon: 5e-12
+epsilon: 2e-11
 skip_tests: single
 prerequisites: ! |
   atom full

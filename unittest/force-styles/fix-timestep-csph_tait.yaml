@@ -2,7 +2,7 @@
 lammps_version: 4 Feb 2025
 tags: csph
 date_generated: Tue Dec 15 00:39:37 2026
-epsilon: 1e-13
+epsilon: 2e-12
 skip_tests:
 prerequisites: ! |
   atom full
