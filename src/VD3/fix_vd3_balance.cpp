@@ -377,8 +377,9 @@ void FixVD3Balance::rebalance()
 
 /* ----------------------------------------------------------------------
    balancing shift dg of my generator from the loads of my Voronoi neighbours and the matching
-   power-weight change dw: dg = sum_j min(gain l (L_j - L_i)/(L_j + L_i), cap r_ij) e_ij,
-   dw = sum_j 2 r_ij |dg_ij|; returns the number of faces with a neighbour
+   power-weight change dw: dg = sum_j s_ij e_ij, s_ij = gain l (L_j - L_i)/(L_j + L_i) capped
+   at cap len (len = r_ij, or the cell size for power cells; l = r_c or len), dw = sum_j
+   2 r_ij s_ij; returns the number of faces with a neighbour
 ------------------------------------------------------------------------- */
 
 int FixVD3Balance::balance_shift(const VD3::Cell &cell, const std::vector<double> &load,
