@@ -232,7 +232,9 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
                        : &PairCSPH::eval<R, S, K, F_HVAR | D>)                        \
              : (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | D> : &PairCSPH::eval<R, S, K, D>))
 #define CSPH_D(R, S, K, D) (dimension == 2 ? CSPH_F(R, S, K, F_2D | D) : CSPH_F(R, S, K, D))
-#define CSPH_E(R, S, K) (dri ? CSPH_D(R, S, K, F_DRIEMANN) : CSPH_D(R, S, K, 0))
+#define CSPH_E(R, S, K)                                                            \
+  (dri ? CSPH_D(R, S, K, F_DRIEMANN)                                               \
+       : summ ? CSPH_D(R, S, K, (R == FIRST ? F_PAIRS : 0)) : CSPH_D(R, S, K, 0))
 #define CSPH_K(R, S)                                                         \
   (kernel == WENDLAND_C2 ? CSPH_E(R, S, WENDLAND_C2)                         \
                          : (kernel == WENDLAND_C4 ? CSPH_E(R, S, WENDLAND_C4) \
@@ -243,6 +245,7 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
        : solver == HLLC      ? CSPH_K(R, HLLC)                 \
                              : CSPH_K(R, EXACT))
   const bool dri = hub->density_riemann();
+  const bool summ = hub->summation() && order == 1;
   const int recon = (order == 1) ? FIRST : limiter;
   if (recon == FIRST) return CSPH_S(FIRST);
   if (recon == MINMOD) return CSPH_S(MINMOD);
@@ -261,7 +264,39 @@ void PairCSPH::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
 
+  // types whose pairs all have one cut-off and one h: their range scan skips the type of j
+  const int ntypes = atom->ntypes;
+  type_uniform.assign(ntypes + 1, 0);
+  for (int t = 1; t <= ntypes; t++) {
+    bool same = true;
+    for (int u = 1; u <= ntypes; u++)
+      same = same && cutsq[t][u] == cutsq[t][t] && hinv[t][u] == hinv[t][t] &&
+          gnorm[t][u] == gnorm[t][t];
+    type_uniform[t] = same;
+  }
+  int maxneigh = 0;
+  for (int ii = 0; ii < list->inum; ii++)
+    maxneigh = MAX(maxneigh, list->numneigh[list->ilist[ii]]);
+  if (maxneigh > nbcap) {
+    nbcap = maxneigh;
+    memory->destroy(nbj);
+    memory->destroy(nbd);
+    memory->create(nbj, nbcap, "csph:nbj");
+    memory->create(nbd, (bigint) NB_FIELDS * nbcap, "csph:nbd");
+  }
+  // the pairs in range with their geometry, once per step for the passes that need them all
+  // (summation density, order 2); summation forbids h adaptive, so it can run before the
+  // pack that gives the per-particle h
+  const int fl = (eta > 0.0 ? F_HVAR : 0) | (dimension == 2 ? F_2D : 0);
+#define CSPH_G(FN, K)                                                                        \
+  (fl == 0 ? FN<K, 0>()                                                                     \
+           : fl == F_HVAR ? FN<K, F_HVAR>() : fl == F_2D ? FN<K, F_2D>() : FN<K, F_HVAR | F_2D>())
+#define CSPH_GK(FN)                                  \
+  if (kernel == WENDLAND_C2) CSPH_G(FN, WENDLAND_C2); \
+  if (kernel == WENDLAND_C4) CSPH_G(FN, WENDLAND_C4); \
+  if (kernel == CUBIC) CSPH_G(FN, CUBIC);
   if (hub->summation()) {
+    CSPH_GK(collect_pairs);
     if (kernel == WENDLAND_C2) density_sum<WENDLAND_C2>();
     if (kernel == WENDLAND_C4) density_sum<WENDLAND_C4>();
     if (kernel == CUBIC) density_sum<CUBIC>();
@@ -298,37 +333,12 @@ void PairCSPH::compute(int eflag, int vflag)
       for (int i = 0; i < nall; i++) hatom[i] = h_particle(type[i], pk[i][PM], rho[i]);
     if (nall) memset(&rates[0][0], 0, sizeof(double) * 2 * nall);
   }
-  // types whose pairs all have one cut-off and one h: their range scan skips the type of j
-  const int ntypes = atom->ntypes;
-  type_uniform.assign(ntypes + 1, 0);
-  for (int t = 1; t <= ntypes; t++) {
-    bool same = true;
-    for (int u = 1; u <= ntypes; u++)
-      same = same && cutsq[t][u] == cutsq[t][t] && hinv[t][u] == hinv[t][t] &&
-          gnorm[t][u] == gnorm[t][t];
-    type_uniform[t] = same;
-  }
-  int maxneigh = 0;
-  for (int ii = 0; ii < list->inum; ii++)
-    maxneigh = MAX(maxneigh, list->numneigh[list->ilist[ii]]);
-  if (maxneigh > nbcap) {
-    nbcap = maxneigh;
-    memory->destroy(nbj);
-    memory->destroy(nbd);
-    memory->create(nbj, nbcap, "csph:nbj");
-    memory->create(nbd, (bigint) NB_FIELDS * nbcap, "csph:nbd");
-  }
   if (order == 2) {
-    const int fl = (eta > 0.0 ? F_HVAR : 0) | (dimension == 2 ? F_2D : 0);
-#define CSPH_G(K)                                                                  \
-  (fl == 0 ? gradients<K, 0>()                                                     \
-           : fl == F_HVAR ? gradients<K, F_HVAR>()                                 \
-                          : fl == F_2D ? gradients<K, F_2D>() : gradients<K, F_HVAR | F_2D>())
-    if (kernel == WENDLAND_C2) CSPH_G(WENDLAND_C2);
-    if (kernel == WENDLAND_C4) CSPH_G(WENDLAND_C4);
-    if (kernel == CUBIC) CSPH_G(CUBIC);
-#undef CSPH_G
+    if (!hub->summation()) CSPH_GK(collect_pairs);
+    CSPH_GK(gradients);
   }
+#undef CSPH_GK
+#undef CSPH_G
 
   (this->*select_loop(hub->energy_equation()))();
   if (!walls.empty()) (this->*select_wall_loop(hub->energy_equation()))();
@@ -352,7 +362,6 @@ void PairCSPH::compute(int eflag, int vflag)
 
 template <int KERNEL> void PairCSPH::density_sum()
 {
-  double **x = atom->x;
   const int *type = atom->type;
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
@@ -371,15 +380,14 @@ template <int KERNEL> void PairCSPH::density_sum()
     const int i = list->ilist[ii];
     const int itype = type[i];
     const double mi = rmass ? rmass[i] : mass[itype];
-    const int *jlist = list->firstneigh[i];
+    const int *jl = pair_j.data() + pair_off[ii];
+    const double *pg = pair_geom.data() + 3 * pair_off[ii];
+    const int n = pair_off[ii + 1] - pair_off[ii];
     double rhoi = 0.0;
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+    for (int k = 0; k < n; k++) {
+      const int j = jl[k];
       const int jtype = type[j];
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cutsq[itype][jtype]) continue;
-      const double w = wnorm[itype][jtype] * Kernel<KERNEL>::f(std::sqrt(rsq) * hinv[itype][jtype]);
+      const double w = wnorm[itype][jtype] * Kernel<KERNEL>::f(pg[3 * k] * hinv[itype][jtype]);
       rhoi += (rmass ? rmass[j] : mass[jtype]) * w;
       if (newton || j < nlocal) rho[j] += mi * w;
     }
@@ -471,6 +479,39 @@ template <int KERNEL, int FLAGS> int PairCSPH::gather(int i)
 }
 
 /* ----------------------------------------------------------------------
+   the pairs in range of every list entry and their (r, 1/r, G): entry ii has the pairs
+   [pair_off[ii], pair_off[ii+1]) of pair_j and pair_geom
+------------------------------------------------------------------------- */
+
+template <int KERNEL, int FLAGS> void PairCSPH::collect_pairs()
+{
+  const int *bj = nbj;
+  const double *br = nbd + NB_R * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
+  pair_off.resize(list->inum + 1);
+  bigint off = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int n = gather<KERNEL, FLAGS>(list->ilist[ii]);
+    pair_off[ii] = off;
+    if ((bigint) pair_j.size() < off + n) {
+      // projected from the pairs per particle so far, with 10 % to spare
+      const bigint grow = (bigint) (1.1 * (double) (off + n) * list->inum / (ii + 1)) + 1024;
+      pair_j.resize(grow);
+      pair_geom.resize(3 * grow);
+    }
+    int *pj = pair_j.data() + off;
+    double *pg = pair_geom.data() + 3 * off;
+    for (int k = 0; k < n; k++) {
+      pj[k] = bj[k];
+      pg[3 * k] = br[k];
+      pg[3 * k + 1] = bri[k];
+      pg[3 * k + 2] = bg[k];
+    }
+    off += n;
+  }
+  pair_off[list->inum] = off;
+}
+
+/* ----------------------------------------------------------------------
    particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of rho, P, v
 ------------------------------------------------------------------------- */
 
@@ -486,23 +527,23 @@ template <int KERNEL, int FLAGS> void PairCSPH::gradients()
   double *gf = grad;
   const double *q0 = pk[0];
   if (nall) memset(gf, 0, sizeof(double) * NG * nall);
-  const int *bj = nbj;
-  const double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
-  const double *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
-  pair_off.resize(list->inum + 1);
-  bigint off = 0;
+  const double *x0 = atom->x[0];
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const double *qi = q0 + NPACK * i;
     const double voli = qi[PM] * qi[PRINV];
     const double rhoi = qi[PRHO], pi = qi[PP], vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
+    const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
+    const int *jl = pair_j.data() + pair_off[ii];
+    const double *pg = pair_geom.data() + 3 * pair_off[ii];
+    const int n = pair_off[ii + 1] - pair_off[ii];
     double gi[NG] = {0.0};
-    const int n = gather<KERNEL, FLAGS>(i);
     for (int k = 0; k < n; k++) {
-      const int j = bj[k];
+      const int j = jl[k];
       // G/r times (x_j - x_i) = grad_i W_ij
-      const double gr = bg[k] * bri[k];
-      const double gx = gr * bdx[k], gy = gr * bdy[k], gz = D3 ? gr * bdz[k] : 0.0;
+      const double gr = pg[3 * k + 2] * pg[3 * k + 1];
+      const double gx = gr * (x0[3 * j] - xi), gy = gr * (x0[3 * j + 1] - yi);
+      const double gz = D3 ? gr * (x0[3 * j + 2] - zi) : 0.0;
       const double *qj = q0 + NPACK * j;
       const double volj = qj[PM] * qj[PRINV];
       const double drh = qj[PRHO] - rhoi, dp = qj[PP] - pi;
@@ -534,24 +575,7 @@ template <int KERNEL, int FLAGS> void PairCSPH::gradients()
     }
     double *g = gf + NG * i;
     for (int a = 0; a < NG; a++) g[a] += gi[a];
-    // keep the pairs in range and their geometry for the flux pass
-    pair_off[ii] = off;
-    if ((bigint) pair_j.size() < off + n) {
-      pair_j.resize(2 * (off + n));
-      pair_geom.resize(6 * (off + n));
-    }
-    int *pj = pair_j.data() + off;
-    double *pg = pair_geom.data() + 3 * off;
-    const double *br = nbd + NB_R * nbcap;
-    for (int k = 0; k < n; k++) {
-      pj[k] = bj[k];
-      pg[3 * k] = br[k];
-      pg[3 * k + 1] = bri[k];
-      pg[3 * k + 2] = bg[k];
-    }
-    off += n;
   }
-  pair_off[list->inum] = off;
   comm_mode = COMM_GRAD;
   if (newton) comm->reverse_comm(this, NG);
   comm->forward_comm(this, NG);
@@ -582,6 +606,8 @@ template <> inline double limit<PairCSPH::VANLEER>(double s, double d)
 template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
 {
   constexpr bool D3 = (FLAGS & F_2D) == 0;
+  // the pairs of the step are stored (order 2, summation density): no range scan here
+  constexpr bool PAIRS = RECON != FIRST || (FLAGS & F_PAIRS) != 0;
   constexpr int NG = D3 ? NGRAD : 7;
   constexpr int GR = 0, GP = D3 ? 3 : 2, GV = D3 ? 6 : 4;
   double *f0 = atom->f[0];
@@ -613,7 +639,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     const int *jl = bj;
     const double *pg = nullptr;
     const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
-    if constexpr (RECON != FIRST) {
+    if constexpr (PAIRS) {
       n = pair_off[ii + 1] - pair_off[ii];
       jl = pair_j.data() + pair_off[ii];
       pg = pair_geom.data() + 3 * pair_off[ii];
@@ -625,7 +651,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       const int j = jl[k];
       const int jtype = type[j];
       double dx, dy, dz, r, rinv, G;
-      if constexpr (RECON != FIRST) {
+      if constexpr (PAIRS) {
         dx = x0[3 * j] - xi;
         dy = x0[3 * j + 1] - yi;
         dz = D3 ? x0[3 * j + 2] - zi : 0.0;

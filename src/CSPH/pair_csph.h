@@ -81,8 +81,9 @@ class PairCSPH : public Pair {
   std::vector<char> type_uniform;    // per type: one cut-off and h for all its pairs
   double *nbd;
   template <int KERNEL, int FLAGS> int gather(int i);
-  // order 2: the pairs in range of list entry ii are [pair_off[ii], pair_off[ii+1]) of pair_j,
-  // with (r, 1/r, G) in pair_geom, found by the gradient pass and reused by the flux pass
+  template <int KERNEL, int FLAGS> void collect_pairs();
+  // order 2 or summation density: the pairs in range of list entry ii are
+  // [pair_off[ii], pair_off[ii+1]) of pair_j, with (r, 1/r, G) in pair_geom (collect_pairs)
   std::vector<bigint> pair_off;
   std::vector<int> pair_j;
   std::vector<double> pair_geom;
@@ -107,8 +108,9 @@ class PairCSPH : public Pair {
   void grow_grad();
   // FLAGS: bit 0 = energy equation, bit 1 = per-particle smoothing length,
   // bit 2 = density rate with the Riemann u* (fix csph density riemann) instead of the pair mean,
-  // bit 3 = 2-D (z is zero for every atom of a 2-D run: no z terms)
-  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8 };
+  // bit 3 = 2-D (z is zero for every atom of a 2-D run: no z terms),
+  // bit 4 = order 1 with the step's pairs stored (summation density)
+  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8, F_PAIRS = 16 };
   template <int RECON, int SOLVER, int KERNEL, int FLAGS> void eval();
   template <int KERNEL> void density_sum();
   template <int KERNEL, int FLAGS> void gradients();
