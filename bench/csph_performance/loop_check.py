@@ -1,0 +1,102 @@
+#!/usr/bin/env python
+"""Bit-for-bit check of the CSPH pair loops across a change (for optimisation work).
+
+Runs a small periodic two-type gas with a random velocity field (Mach ~0.25, so limiters and
+the Riemann solvers all act) for every variant: 2-D/3-D x order/solver/limiter x density
+closure x (default, h adaptive, newton off, cubic, wendland/c4, wall), 30 steps, and keeps the
+thermo of compute csph/totals printed with 17 digits.  Save with the old plugins, compare with
+the new:
+
+    LAMMPS_PLUGIN_PATH=old build/venv/bin/python bench/csph_performance/loop_check.py save ref.json
+    LAMMPS_PLUGIN_PATH=new build/venv/bin/python bench/csph_performance/loop_check.py compare ref.json
+
+A restructuring that keeps the arithmetic prints "0 differ"; a change at round-off level shows
+which variants moved and by how much.
+"""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from csph_vd3.paths import run_env  # noqa: E402
+
+LMP = str(Path(__file__).resolve().parents[2] / "build" / "lmp")
+
+
+def variants():
+    for dim in (2, 3):
+        for order, lim, solver in ((1, None, "acoustic"), (1, None, "hllc"), (1, None, "impedance"),
+                                   (1, None, "exact"), (2, "minmod", "acoustic"),
+                                   (2, "vanleer", "hllc"), (2, "minmod", "impedance")):
+            for dens in ("continuity", "summation", "riemann"):
+                for extra in ("", "hadapt", "newtonoff", "cubic", "c4", "wall"):
+                    if extra == "hadapt" and dens == "summation":
+                        continue
+                    yield dim, order, lim, solver, dens, extra
+
+
+def deck(dim, order, lim, solver, dens, extra):
+    n = 10 if dim == 3 else 24
+    ker = {"cubic": "cubic", "c4": "wendland/c4"}.get(extra, "wendland/c2")
+    z = f"0 {n}" if dim == 3 else "-0.5 0.5"
+    # the wall variant: a reflecting face at x = 0 (fix wall/reflect keeps atoms in) and the
+    # pair's mirror terms
+    bx = "f" if extra == "wall" else "p"
+    lines = [
+        "units lj", f"dimension {dim}", f"boundary {bx} p p",
+        "newton off" if extra == "newtonoff" else "",
+        "atom_style atomic",
+        f"lattice {'sc' if dim == 3 else 'sq'} 1.0 origin 0.5 0.5 {0.5 if dim == 3 else 0.0}",
+        f"region box block 0 {n} 0 {n} {z} units box", "create_box 2 box", "create_atoms 1 box",
+        "set group all type/fraction 2 0.3 1234", "mass 1 1.0", "mass 2 2.0",
+        "velocity all create 0.3 4928459 dist gaussian units box",
+        "velocity all set NULL NULL 0.0 units box" if dim == 2 else "",
+        f"fix hub all csph density {dens}", "fix eos all csph/eos 1*2 ideal/gas 1.4",
+        "set type 1 d_csph_rho 1.0", "set type 2 d_csph_rho 2.0",
+        "set type 1 d_csph_e 2.5", "set type 2 d_csph_e 1.0",
+        f"pair_style csph kernel {ker} solver {solver} order {order}"
+        + (f" limiter {lim}" if lim else "") + (" h adaptive 1.3" if extra == "hadapt" else "")
+        + (f" wall xlo 0.0 wall xhi {n}.0" if extra == "wall" else ""),
+        "fix refl all wall/reflect xlo EDGE xhi EDGE" if extra == "wall" else "",
+        "pair_coeff 1 1 1.2", "pair_coeff 2 2 1.0", "pair_coeff 1 2 1.1",
+        "neighbor 0.4 bin", "compute tot all csph/totals", "thermo_style custom step c_tot[*]",
+        "thermo_modify format float %.17g", "thermo 10", "run 30"]
+    return "\n".join(ln for ln in lines if ln) + "\n"
+
+
+def run_all():
+    out = {}
+    for v in variants():
+        r = subprocess.run([LMP, "-log", "none", "-echo", "none"], input=deck(*v), text=True,
+                           capture_output=True, env=run_env())
+        err = [ln for ln in (r.stdout + r.stderr).splitlines() if "ERROR" in ln]
+        rows = [ln for ln in r.stdout.splitlines()
+                if ln.split() and ln.split()[0] in ("0", "10", "20", "30")]
+        out[str(v)] = ("ERR " + err[0]) if err else "\n".join(rows)
+    return out
+
+
+def main():
+    if len(sys.argv) != 3 or sys.argv[1] not in ("save", "compare"):
+        sys.exit(__doc__)
+    out = run_all()
+    if sys.argv[1] == "save":
+        Path(sys.argv[2]).write_text(json.dumps(out, indent=0))
+        print(f"{len(out)} variants saved, {sum(v.startswith('ERR') for v in out.values())} end in an error")
+        return
+    ref = json.loads(Path(sys.argv[2]).read_text())
+    nd = 0
+    for k, v in out.items():
+        if v != ref.get(k):
+            nd += 1
+            print("differs:", k)
+            for a, b in zip(ref.get(k, "").splitlines()[-1:], v.splitlines()[-1:]):
+                rel = [abs(float(x) - float(y)) / max(abs(float(x)), 1e-300)
+                       for x, y in zip(a.split(), b.split()) if x != y]
+                print(f"   last row: {len(rel)} columns differ, max relative {max(rel, default=0):.2e}")
+    print(f"{len(out)} variants, {nd} differ")
+
+
+if __name__ == "__main__":
+    main()
