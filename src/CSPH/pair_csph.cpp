@@ -12,11 +12,12 @@
 // For a pair (i,j), e = (x_j - x_i)/r, G = -dW/dr >= 0 (so grad_i W_ij = G e), w = 2 G/(rho_i rho_j):
 //   m_i dv_i/dt   = -w m_i m_j P*  e            (and the opposite on j)
 //   m_i dE_i/dt   = -w m_i m_j P* u*           (E = e + v^2/2; the opposite on j)
-//   drho_i/dt    +=  w rho_i^2 m_j (u_i - u*)
-//   drho_j/dt    +=  w rho_j^2 m_i (u* - u_j)
+//   drho_i/dt    +=  G m_j (u_i - u_j)                   (i, j of one type: d/dt sum_j m_j W_ij)
+//                    w rho_i^2 m_j (u_i - u_Z)            (two types; u_Z impedance-weighted mean)
+//                    w rho_i^2 m_j (u_i - u*)             (fix csph density riemann)
 // P* and u* = v*.e come from the Riemann problem along e; the tangential part of v* never enters
 // because grad W is along e. Pair terms are antisymmetric: momentum and total energy are
-// conserved to round-off.
+// conserved to round-off (the density rate does not enter that).
 
 #include "pair_csph.h"
 
@@ -701,27 +702,41 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       fxi -= fp * ex;
       fyi -= fp * ey;
       if (D3) fzi -= fp * ez;
-      // volume rate: the impedance-weighted mean normal velocity (default: u* without its
-      // pressure term (P_i - P_j)/(Z_i + Z_j), a pressure Laplacian that decompresses shocked
-      // matter; equal impedances give the pair mean, at a dense-light interface the dense side's
-      // velocity), or u* itself (density riemann)
-      double uc;
+      // density rate. Pairs of one type (fixed h): the pair mean normal velocity with the
+      // neighbour's mass, G m_j (u_i - u_j), the time derivative of the kernel sum
+      // sum_j m_j W_ij (shocks compress to the Rankine-Hugoniot density; a free surface keeps its
+      // initial density, unlike the kernel sum). Pairs of two types (materials), and all pairs
+      // with h adaptive: the neighbour's volume m_j/rho_j and the impedance-weighted mean
+      // velocity (u* without its pressure term), so a light material does not see the mass of a
+      // dense one and the dense side keeps its own velocity at the interface.
+      // density riemann: u* itself with the neighbour's volume.
+      double ri, rj, uc;
       if constexpr ((FLAGS & F_DRIEMANN) != 0) {
+        ri = rhoi;
+        rj = rhoj;
         uc = us;
       } else {
-        const double zi = rhoi * ci, zj = rhoj * cj;
-        uc = (zi * ui + zj * uj) / (zi + zj + DBL_MIN);
+        if ((FLAGS & F_HVAR) == 0 && itype == jtype) {
+          ri = rhoj;
+          rj = rhoi;
+          uc = 0.5 * (ui + uj);
+        } else {
+          ri = rhoi;
+          rj = rhoj;
+          const double zi = rhoi * ci, zj = rhoj * cj;
+          uc = (zi * ui + zj * uj) / (zi + zj + DBL_MIN);
+        }
       }
-      drhoi += w * rhoi * rhoi * mj * (ui - uc);
+      drhoi += w * rhoi * ri * mj * (ui - uc);
       if (FLAGS & F_ENERGY) dei -= w * mj * ps * us;
       if (newton || j < nlocal) {
         double *fj = f0 + 3 * j;
         fj[0] += fp * ex;
         fj[1] += fp * ey;
         if (D3) fj[2] += fp * ez;
-        double *rj = r0 + 2 * j;
-        rj[0] += w * rhoj * rhoj * mi * (uc - uj);
-        if (FLAGS & F_ENERGY) rj[1] += w * mi * ps * us;
+        double *r2j = r0 + 2 * j;
+        r2j[0] += w * rhoj * rj * mi * (uc - uj);
+        if (FLAGS & F_ENERGY) r2j[1] += w * mi * ps * us;
       }
     }
     double *fi = f0 + 3 * i;
@@ -807,9 +822,11 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
     f[a][0] -= fp * ex;
     f[a][1] -= fp * ey;
     f[a][2] -= fp * ez;
+    // density rate as in eval(): one type: kernel-sum derivative, two: neighbour's volume
     const double za = rho[a] * c[a], zb = rho[b] * c[b];
-    const double uc = dri ? us : (za * ua + zb * ub) / (za + zb + DBL_MIN);
-    rates[a][0] += w2 * rho[a] * rho[a] * mb * (ua - uc);
+    const bool one = !dri && !hvar && ta == tb;
+    const double uc = dri ? us : (one ? 0.5 * (ua + ub) : (za * ua + zb * ub) / (za + zb + DBL_MIN));
+    rates[a][0] += w2 * rho[a] * (one ? rho[b] : rho[a]) * mb * (ua - uc);
     if (FLAGS & F_ENERGY) rates[a][1] -= w2 * mb * ps * us;
   };
 
