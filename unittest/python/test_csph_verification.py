@@ -94,17 +94,26 @@ def _has_density_riemann():
     return run_lammps(text, cwd=tempfile.mkdtemp(prefix="csph-probe-")).ok
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "continuity density with the pair-mean velocity (plugin of 23:25): Noh planar plateau 3.50 "
-    "at 100 and 200/unit (exact 4, summation 4.01; the old u* form gave 2.8): still 12 % low, "
-    "independent of resolution"))
 def test_noh_planar_plateau_continuity(tmp_path):
-    """Continuity density (pair-mean velocity in the rate): Noh planar plateau 4 within 5 %."""
+    """Continuity density (default; one-type pairs integrate the rate of the kernel sum): Noh
+    planar plateau 4 within 3 %.  Measured (o1 hllc, cfl 0.3): 3.930 / 3.962 / 3.956 / 3.956 at
+    50 / 100 / 200 / 400 per unit; the 1 % left is the time step (cfl 0.15: 3.991, 0.05:
+    4.002).  The former neighbour-volume form rho_i m_j/rho_j gave 3.50 at every resolution."""
     if not _has_density_riemann():
         pytest.skip("plugin predates `density riemann`: its continuity rate still uses u* "
                     "(plateau 2.8, see test_noh_planar_plateau_riemann)")
     m = run_case("noh_planar", "csph-o1-hllc-cont", 100, cwd=tmp_path)
-    assert abs(m.extra["plateau"] / 4.0 - 1.0) < 0.05, m.extra
+    assert abs(m.extra["plateau"] / 4.0 - 1.0) < 0.03, m.extra
+
+
+def test_noh_cylindrical_plateau_continuity_converges(tmp_path):
+    """Noh cylindrical (exact 16) with continuity density, o1 hllc: the plateau (0.05 <= r <=
+    0.15, inside the wall-heating core at coarse resolution) converges at first order,
+    9.46 / 11.16 / 12.32 / 13.61 at 20 / 30 / 40 / 60 per unit (16 - plateau ~ 140/resolution;
+    former continuity 9.95 at 30, 11.74 at 60; summation 11.32 / 13.80).  At 30/unit: above
+    10.7 (the former form's 9.95 fails)."""
+    m = run_case("noh_cyl", "csph-o1-hllc-cont", 30, cwd=tmp_path)
+    assert 10.7 < m.extra["plateau"] < 16.0, m.extra
 
 
 @pytest.mark.xfail(strict=True, reason=(
@@ -149,9 +158,9 @@ def test_tin_onto_rigid_wall_930(meth, tmp_path):
     """Tin at 930 m/s onto a rigid wall (mirror-symmetric impact), 100 particles/mm, continuity
     density (summation halves rho at the free ends and leaves the Mie-Grueneisen domain):
     runs to the end; shocked pressure and density against the Hugoniot (27.09 GPa, 9501
-    kg/m^3).  Measured at 100/mm with the pair-mean continuity (plugin 23:25): P 26.96 (o1) /
-    26.83 (o2) GPa, 0.5 % / 1.0 % low; rho 9461 / 9470, 0.4 % / 0.3 % low (the former u*
-    continuity was 5 % / 1.7 % low).  Tolerances 3 % and 1.5 %."""
+    kg/m^3).  Measured at 100/mm with the kernel-sum-rate continuity: P 27.02 (o1) / 27.03 (o2)
+    GPa, 0.3 % / 0.2 % low; rho 9468 / 9489, 0.4 % / 0.1 % low (the former neighbour-volume
+    form: 26.96 / 26.83 GPa; the u* continuity 5 % / 1.7 % low).  Tolerances 3 % and 1.5 %."""
     m = run_case("tin_wall", meth, 100, cwd=tmp_path)
     _physical(m, solid=True)
     assert abs(m.extra["P_plateau"] / m.extra["P_exact"] - 1.0) < 0.03, m.extra
@@ -174,9 +183,9 @@ def test_tin_onto_lammps_wall_reflect_930(tmp_path):
 def test_tin_air_interface(tmp_path):
     """A 27 GPa shock in tin crosses a tin-air interface (density ratio 6075): the run stays
     physical, the interface moves at the free-surface velocity (~2 up = 1860 m/s, acoustic
-    estimate; measured 1892 m/s, 1.7 % above), and the air ahead is compressed, not penetrated
-    by tin beyond a few spacings (measured: 16 mixed particles of 1200; 8 with the former
-    continuity form); bounds 3 % and 24."""
+    estimate; measured 1893 m/s, 1.8 % above), and the air ahead is compressed, not penetrated
+    by tin beyond a few spacings (measured: 12 mixed particles of 1200; 16 with the former
+    neighbour-volume form, 8 with the u* form); bounds 3 % and 24."""
     m = run_case("tin_air", "csph-o1-acoustic-cont", 100, cwd=tmp_path)
     assert m.l1["u_fs"] < 0.03, m.extra
     assert m.extra["air_rho_min"] > 0 and m.extra["air_p_max"] > 1e5, m.extra
