@@ -126,13 +126,26 @@ def test_noh_planar_plateau_riemann(tmp_path):
     assert abs(m.extra["plateau"] / 4.0 - 1.0) < 0.05, m.extra
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "Sedov 2-D: shock radius 6-16 % short and not converging (o1 HLLC 3.3/9.5/12.7/16.4 % at "
-    "20/30/40/60 per unit): the energy stays in the hot central particles (central p ~ 10x "
-    "exact); LAMMPS SPH stops with 'Non-numeric atom coords'"))
 def test_sedov_shock_radius(tmp_path):
+    """Sedov 2-D (energy in r < 0.1, per-particle h, o2 hllc van Leer): shock radius error
+    0.97 / 0.61 / 0.07 / 0.12 % and L1(rho) 0.47 / 0.38 / 0.27 / 0.21 at 20 / 30 / 40 / 60 per
+    unit (converging; the former 12-particle deposit with a fixed h: 9.5 % at 30, growing with
+    resolution).  At 30/unit: R within 1 % (the 20/unit level's 0.97 %), L1(rho) below 0.44
+    (measured + 15 %, below the 20/unit level's 0.47)."""
+    m = run_case("sedov", "csph-o2-hllc-vanleer-hadapt", 30, cwd=tmp_path)
+    _physical(m)
+    assert m.l1["R"] < 0.01, m.extra
+    assert m.l1["rho"] < 0.44, m.l1
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "Sedov 2-D with a fixed h does not converge: a particle cannot expand below the self term "
+    "of its kernel sum (0.218 rho0 at h = 1.6 dx) and the hot ones are isolated there, holding "
+    "their energy: o1 hllc 3.2 / 5.4 / 6.8 / 7.5 % short at 20 / 30 / 40 / 60 per unit "
+    "(continuity 5.3 % at 30); use pair csph h adaptive"))
+def test_sedov_shock_radius_fixed_h(tmp_path):
     m = run_case("sedov", "csph-o1-hllc", 30, cwd=tmp_path)
-    assert m.l1["R"] < 0.05, m.extra
+    assert m.l1["R"] < 0.03, m.extra
 
 
 @pytest.mark.parametrize("case", ["sedov", "sedov_53"])
