@@ -18,8 +18,9 @@ from csph_vd3.cases.riemann import RIEMANN
 TABLE = {
     ("sod", "csph-o1-acoustic", 100): (0.02715, 0.04089),
     ("sod", "csph-o2-hllc-vanleer", 100): (0.0122, 0.02451),
-    ("123", "csph-o1-acoustic", 100): (0.06152, 0.07862),
-    ("123", "csph-o2-hllc-vanleer", 100): (0.04566, 0.0645),
+    # 123 on the staggered strip (cases/riemann.py STAGGER), plugin of this branch
+    ("123", "csph-o1-acoustic", 100): (0.0392, 0.070),
+    ("123", "csph-o2-hllc-vanleer", 100): (0.024, 0.0532),
     ("blast_left", "csph-o1-acoustic", 100): (0.233, 0.4058),
     ("blast_left", "csph-o2-hllc-vanleer", 100): (0.1809, 0.3261),
     ("collision", "csph-o1-acoustic", 100): (0.9902, 1.988),
@@ -30,7 +31,7 @@ TABLE = {
 }
 VACUUM_L1 = 0.03913  # vacuum, csph-o1-acoustic, 100/unit (coarser level: 0.0506; LAMMPS SPH 0.0269)
 # LAMMPS SPH on the same data and resolution (test_csph_verification_baseline.py / table)
-LAMMPS_SPH = {("sod", 100): 0.01653, ("123", 100): 0.04323, ("collision", 100): 1.538}
+LAMMPS_SPH = {("sod", 100): 0.01653, ("123", 100): 0.0263, ("collision", 100): 1.538}
 
 
 def _physical(m, solid=False):
@@ -61,11 +62,10 @@ def test_second_order_beats_lammps_sph(case, tmp_path):
     assert m.l1["rho"] < LAMMPS_SPH[(case, 100)], m.l1
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "123 problem: CSPH L1(rho) 0.046 (o2) / 0.062 (o1) at 100/unit vs LAMMPS SPH 0.043, and "
-    "0.035 vs 0.012 at 400: the near-vacuum centre (summation density over a 6-spacing support "
-    "of stretched particles)"))
 def test_123_beats_lammps_sph(tmp_path):
+    """123 near-vacuum problem on the staggered strip: CSPH o2 HLLC/van Leer L1(rho) 0.024 vs
+    LAMMPS SPH 0.0263 at 100/unit (0.0107 vs 0.0092 at 400).  On the aligned strip both read the
+    column floor 0.25 in the centre and CSPH stalled at 0.035 (LAMMPS SPH 0.012 at 400)."""
     m = run_case("123", "csph-o2-hllc-vanleer", 100, cwd=tmp_path)
     assert m.l1["rho"] < LAMMPS_SPH[("123", 100)], m.l1
 

@@ -22,11 +22,12 @@ class RiemannSpec:
     domain: tuple | None = None  # fixed (xlo, xhi); None = window padded automatically
     gamma: float = 1.4
     length: float = 1.0          # resolution = particles per `length`
+    stagger: bool = False        # row k shifted by k dx / STRIP_ROWS in x (see STAGGER below)
 
 
 RIEMANN = {
     "sod": RiemannSpec(*TORO_TESTS["sod"][:2], 0.2),
-    "123": RiemannSpec(*TORO_TESTS["123"]),
+    "123": RiemannSpec(*TORO_TESTS["123"], stagger=True),
     "blast_left": RiemannSpec(*TORO_TESTS["blast_left"]),
     "collision": RiemannSpec(*TORO_TESTS["collision"]),
     # examples/PACKAGES/sph/shock_tube/shock2d.lmp: x in [-100, 150], lattice 1, t = 20,
@@ -44,6 +45,14 @@ RIEMANN = {
 SUPPORT = 6.0
 STRIP_ROWS = 4  # rows across the periodic width: the state is uniform in y, so more rows only
                 # multiply the particle count (ghost images supply the neighbours)
+# STAGGER (123): with aligned rows a 1-D expansion keeps STRIP_ROWS particles (and their periodic
+# images) at every x, and the kernel sum over such a column, sum_k m W(k dx) = 0.248 rho0 for the
+# Wendland C2 at support 6, is a floor for any density that stretches beyond the support in x:
+# in the 123 centre (exact rho down to 0.02) CSPH held 0.25 and L1(rho) stalled (0.0457 /
+# 0.0367 / 0.0352 at 100 / 200 / 400 per unit, o2 hllc vanleer; LAMMPS SPH, whose rows drift
+# apart by themselves, 0.0119 at 400).  Shifting row k by k dx/4 interleaves the rows into one
+# chain of spacing dx/4 along x: o2 hllc vanleer 0.0532 / 0.024 / 0.0152 / 0.0107 at 50 / 100 /
+# 200 / 400, LAMMPS SPH 0.066 / 0.0263 / 0.0143 / 0.0092 (Sod is unaffected: 0.0126 vs 0.0122).
 
 
 def _sound(s: State, g):
@@ -98,6 +107,8 @@ def input_text(spec: RiemannSpec, meth, resolution: int, support=None, dim=2):
            # lj units: the lattice scale is a number density, spacing = scale^(-1/dim)
            f"lattice {lat} {float(dx ** (-dim))!r} origin {origin}\n",
            "create_atoms 1 box\n",
+           (f"variable shx atom (floor(y/{float(dx)!r})%{STRIP_ROWS})*{float(dx / STRIP_ROWS)!r}\n"
+            "displace_atoms all move v_shx 0.0 0.0 units box\n" if spec.stagger else ""),
            f"region right block {float(spec.x0)!r} EDGE EDGE EDGE EDGE EDGE units box\n",
            "set region right type 2\n",
            meth.materials(mats)]
