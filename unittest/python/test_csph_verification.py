@@ -18,8 +18,9 @@ from csph_vd3.cases.riemann import RIEMANN
 TABLE = {
     ("sod", "csph-o1-acoustic", 100): (0.02715, 0.04089),
     ("sod", "csph-o2-hllc-vanleer", 100): (0.0122, 0.02451),
-    ("123", "csph-o1-acoustic", 100): (0.06152, 0.07862),
-    ("123", "csph-o2-hllc-vanleer", 100): (0.04566, 0.0645),
+    # 123 on the staggered strip (cases/riemann.py STAGGER), plugin of this branch
+    ("123", "csph-o1-acoustic", 100): (0.0392, 0.070),
+    ("123", "csph-o2-hllc-vanleer", 100): (0.024, 0.0532),
     ("blast_left", "csph-o1-acoustic", 100): (0.233, 0.4058),
     ("blast_left", "csph-o2-hllc-vanleer", 100): (0.1809, 0.3261),
     ("collision", "csph-o1-acoustic", 100): (0.9902, 1.988),
@@ -30,7 +31,7 @@ TABLE = {
 }
 VACUUM_L1 = 0.03913  # vacuum, csph-o1-acoustic, 100/unit (coarser level: 0.0506; LAMMPS SPH 0.0269)
 # LAMMPS SPH on the same data and resolution (test_csph_verification_baseline.py / table)
-LAMMPS_SPH = {("sod", 100): 0.01653, ("123", 100): 0.04323, ("collision", 100): 1.538}
+LAMMPS_SPH = {("sod", 100): 0.01653, ("123", 100): 0.0263, ("collision", 100): 1.538}
 
 
 def _physical(m, solid=False):
@@ -61,11 +62,10 @@ def test_second_order_beats_lammps_sph(case, tmp_path):
     assert m.l1["rho"] < LAMMPS_SPH[(case, 100)], m.l1
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "123 problem: CSPH L1(rho) 0.046 (o2) / 0.062 (o1) at 100/unit vs LAMMPS SPH 0.043, and "
-    "0.035 vs 0.012 at 400: the near-vacuum centre (summation density over a 6-spacing support "
-    "of stretched particles)"))
 def test_123_beats_lammps_sph(tmp_path):
+    """123 near-vacuum problem on the staggered strip: CSPH o2 HLLC/van Leer L1(rho) 0.024 vs
+    LAMMPS SPH 0.0263 at 100/unit (0.0107 vs 0.0092 at 400).  On the aligned strip both read the
+    column floor 0.25 in the centre and CSPH stalled at 0.035 (LAMMPS SPH 0.012 at 400)."""
     m = run_case("123", "csph-o2-hllc-vanleer", 100, cwd=tmp_path)
     assert m.l1["rho"] < LAMMPS_SPH[("123", 100)], m.l1
 
@@ -94,17 +94,26 @@ def _has_density_riemann():
     return run_lammps(text, cwd=tempfile.mkdtemp(prefix="csph-probe-")).ok
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "continuity density with the pair-mean velocity (plugin of 23:25): Noh planar plateau 3.50 "
-    "at 100 and 200/unit (exact 4, summation 4.01; the old u* form gave 2.8): still 12 % low, "
-    "independent of resolution"))
 def test_noh_planar_plateau_continuity(tmp_path):
-    """Continuity density (pair-mean velocity in the rate): Noh planar plateau 4 within 5 %."""
+    """Continuity density (default; one-type pairs integrate the rate of the kernel sum): Noh
+    planar plateau 4 within 3 %.  Measured (o1 hllc, cfl 0.3): 3.930 / 3.962 / 3.956 / 3.956 at
+    50 / 100 / 200 / 400 per unit; the 1 % left is the time step (cfl 0.15: 3.991, 0.05:
+    4.002).  The former neighbour-volume form rho_i m_j/rho_j gave 3.50 at every resolution."""
     if not _has_density_riemann():
         pytest.skip("plugin predates `density riemann`: its continuity rate still uses u* "
                     "(plateau 2.8, see test_noh_planar_plateau_riemann)")
     m = run_case("noh_planar", "csph-o1-hllc-cont", 100, cwd=tmp_path)
-    assert abs(m.extra["plateau"] / 4.0 - 1.0) < 0.05, m.extra
+    assert abs(m.extra["plateau"] / 4.0 - 1.0) < 0.03, m.extra
+
+
+def test_noh_cylindrical_plateau_continuity_converges(tmp_path):
+    """Noh cylindrical (exact 16) with continuity density, o1 hllc: the plateau (0.05 <= r <=
+    0.15, inside the wall-heating core at coarse resolution) converges at first order,
+    9.46 / 11.16 / 12.32 / 13.61 at 20 / 30 / 40 / 60 per unit (16 - plateau ~ 140/resolution;
+    former continuity 9.95 at 30, 11.74 at 60; summation 11.32 / 13.80).  At 30/unit: above
+    10.7 (the former form's 9.95 fails)."""
+    m = run_case("noh_cyl", "csph-o1-hllc-cont", 30, cwd=tmp_path)
+    assert 10.7 < m.extra["plateau"] < 16.0, m.extra
 
 
 @pytest.mark.xfail(strict=True, reason=(
@@ -117,13 +126,26 @@ def test_noh_planar_plateau_riemann(tmp_path):
     assert abs(m.extra["plateau"] / 4.0 - 1.0) < 0.05, m.extra
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "Sedov 2-D: shock radius 6-16 % short and not converging (o1 HLLC 3.3/9.5/12.7/16.4 % at "
-    "20/30/40/60 per unit): the energy stays in the hot central particles (central p ~ 10x "
-    "exact); LAMMPS SPH stops with 'Non-numeric atom coords'"))
 def test_sedov_shock_radius(tmp_path):
+    """Sedov 2-D (energy in r < 0.1, per-particle h, o2 hllc van Leer): shock radius error
+    0.97 / 0.61 / 0.07 / 0.12 % and L1(rho) 0.47 / 0.38 / 0.27 / 0.21 at 20 / 30 / 40 / 60 per
+    unit (converging; the former 12-particle deposit with a fixed h: 9.5 % at 30, growing with
+    resolution).  At 30/unit: R within 1 % (the 20/unit level's 0.97 %), L1(rho) below 0.44
+    (measured + 15 %, below the 20/unit level's 0.47)."""
+    m = run_case("sedov", "csph-o2-hllc-vanleer-hadapt", 30, cwd=tmp_path)
+    _physical(m)
+    assert m.l1["R"] < 0.01, m.extra
+    assert m.l1["rho"] < 0.44, m.l1
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "Sedov 2-D with a fixed h does not converge: a particle cannot expand below the self term "
+    "of its kernel sum (0.218 rho0 at h = 1.6 dx) and the hot ones are isolated there, holding "
+    "their energy: o1 hllc 3.2 / 5.4 / 6.8 / 7.5 % short at 20 / 30 / 40 / 60 per unit "
+    "(continuity 5.3 % at 30); use pair csph h adaptive"))
+def test_sedov_shock_radius_fixed_h(tmp_path):
     m = run_case("sedov", "csph-o1-hllc", 30, cwd=tmp_path)
-    assert m.l1["R"] < 0.05, m.extra
+    assert m.l1["R"] < 0.03, m.extra
 
 
 @pytest.mark.parametrize("case", ["sedov", "sedov_53"])
@@ -149,9 +171,9 @@ def test_tin_onto_rigid_wall_930(meth, tmp_path):
     """Tin at 930 m/s onto a rigid wall (mirror-symmetric impact), 100 particles/mm, continuity
     density (summation halves rho at the free ends and leaves the Mie-Grueneisen domain):
     runs to the end; shocked pressure and density against the Hugoniot (27.09 GPa, 9501
-    kg/m^3).  Measured at 100/mm with the pair-mean continuity (plugin 23:25): P 26.96 (o1) /
-    26.83 (o2) GPa, 0.5 % / 1.0 % low; rho 9461 / 9470, 0.4 % / 0.3 % low (the former u*
-    continuity was 5 % / 1.7 % low).  Tolerances 3 % and 1.5 %."""
+    kg/m^3).  Measured at 100/mm with the kernel-sum-rate continuity: P 27.02 (o1) / 27.03 (o2)
+    GPa, 0.3 % / 0.2 % low; rho 9468 / 9489, 0.4 % / 0.1 % low (the former neighbour-volume
+    form: 26.96 / 26.83 GPa; the u* continuity 5 % / 1.7 % low).  Tolerances 3 % and 1.5 %."""
     m = run_case("tin_wall", meth, 100, cwd=tmp_path)
     _physical(m, solid=True)
     assert abs(m.extra["P_plateau"] / m.extra["P_exact"] - 1.0) < 0.03, m.extra
@@ -174,9 +196,9 @@ def test_tin_onto_lammps_wall_reflect_930(tmp_path):
 def test_tin_air_interface(tmp_path):
     """A 27 GPa shock in tin crosses a tin-air interface (density ratio 6075): the run stays
     physical, the interface moves at the free-surface velocity (~2 up = 1860 m/s, acoustic
-    estimate; measured 1892 m/s, 1.7 % above), and the air ahead is compressed, not penetrated
-    by tin beyond a few spacings (measured: 16 mixed particles of 1200; 8 with the former
-    continuity form); bounds 3 % and 24."""
+    estimate; measured 1893 m/s, 1.8 % above), and the air ahead is compressed, not penetrated
+    by tin beyond a few spacings (measured: 12 mixed particles of 1200; 16 with the former
+    neighbour-volume form, 8 with the u* form); bounds 3 % and 24."""
     m = run_case("tin_air", "csph-o1-acoustic-cont", 100, cwd=tmp_path)
     assert m.l1["u_fs"] < 0.03, m.extra
     assert m.extra["air_rho_min"] > 0 and m.extra["air_p_max"] > 1e5, m.extra
