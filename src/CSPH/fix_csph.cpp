@@ -13,6 +13,9 @@
 //   pre_force:         rates are evaluated at the predicted state v + dt/2 a, rho + dt/2 drho/dt,
 //                      E + dt/2 dE/dt (second order, as fix sph's extrapolated velocity)
 //   final_integrate:   v += dt/2 a', E += dt/2 dE'/dt, rho += dt/2 drho'/dt
+// The predicted (evaluation) state is kept per atom, so a new run (or a restart) whose state
+// is still the one the last run ended with evaluates the rates at exactly that state and keeps
+// the chosen dt: "run 4; run 4" and a restart continuation equal "run 8".
 // Integrating E rather than e makes the discrete total energy sum m E change only by the
 // pairwise antisymmetric rates, i.e. it is conserved to round-off.
 
@@ -36,12 +39,13 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-static const char *const STATE_NAMES[] = {"csph_rho", "csph_e", "csph_p", "csph_c", "csph_drho",
-                                          "csph_de", "csph_epred"};
+static const char *const STATE_NAMES[] = {"csph_rho",  "csph_e",     "csph_p",       "csph_c",
+                                          "csph_drho", "csph_de",    "csph_epred", "csph_rho_eval"};
 
 FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), id_state(nullptr), nmax_eval(0), rho_p(nullptr), e_p(nullptr),
-    vp(nullptr), nmax_fpair(0), fpair(nullptr), pair(nullptr), dt_first(0.0), dt_pending(false)
+    Fix(lmp, narg, arg), id_state(nullptr), nmax_fpair(0), fpair(nullptr), pair(nullptr),
+    dt_first(0.0), dt_pending(false), setup_mode(SETUP_NONE), have_state(false), state_hash(0),
+    dt_next(0.0)
 {
   const std::string units = update->unit_style;
   if (units != "si" && units != "cgs" && units != "micro" && units != "nano" && units != "lj")
@@ -102,6 +106,7 @@ FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
   }
 
   time_integrate = 1;
+  restart_global = 1;
   comm_forward = 6;
   nevery = 1;
 }
@@ -110,9 +115,6 @@ FixCSPH::~FixCSPH()
 {
   if (id_state && modify->nfix) modify->delete_fix(id_state);
   delete[] id_state;
-  memory->destroy(rho_p);
-  memory->destroy(e_p);
-  memory->destroy(vp);
   memory->destroy(fpair);
 }
 
@@ -126,7 +128,7 @@ void FixCSPH::post_constructor()
   id_state = utils::strdup(std::string(id) + "_CSPH_STATE");
   std::string cmd = fmt::format("{} all property/atom", id_state);
   for (const char *name : STATE_NAMES) cmd += fmt::format(" d_{}", name);
-  cmd += " d2_csph_acc 3 ghost no";
+  cmd += " d2_csph_acc 3 d2_csph_v_eval 3 ghost no";
   modify->add_fix(cmd);
 
   int flag, cols;
@@ -138,7 +140,10 @@ void FixCSPH::post_constructor()
   ide = atom->find_custom("csph_de", flag, cols);
   iacc = atom->find_custom("csph_acc", flag, cols);
   iepred = atom->find_custom("csph_epred", flag, cols);
-  if (irho < 0 || ie < 0 || ip < 0 || ic < 0 || idrho < 0 || ide < 0 || iacc < 0 || iepred < 0)
+  irhoe = atom->find_custom("csph_rho_eval", flag, cols);
+  ive = atom->find_custom("csph_v_eval", flag, cols);
+  if (irho < 0 || ie < 0 || ip < 0 || ic < 0 || idrho < 0 || ide < 0 || iacc < 0 || iepred < 0 ||
+      irhoe < 0 || ive < 0)
     error->all(FLERR, "Fix csph could not create its per-atom state");
 }
 
@@ -153,6 +158,10 @@ double *FixCSPH::p() const { return atom->dvector[ip]; }
 double *FixCSPH::c() const { return atom->dvector[ic]; }
 double *FixCSPH::drho() const { return atom->dvector[idrho]; }
 double *FixCSPH::de() const { return atom->dvector[ide]; }
+// the evaluation state lives in the property/atom too (sized for ghosts, sent by comm_state)
+double *FixCSPH::rho_eval() const { return atom->dvector[irhoe]; }
+double **FixCSPH::v_eval() const { return atom->darray[ive]; }
+double *FixCSPH::e_eval() const { return energy_flag ? atom->dvector[iepred] : atom->dvector[ie]; }
 
 /* ---------------------------------------------------------------------- */
 
@@ -220,15 +229,6 @@ void FixCSPH::init()
 
 /* ---------------------------------------------------------------------- */
 
-void FixCSPH::grow_eval()
-{
-  if (atom->nmax <= nmax_eval) return;
-  nmax_eval = atom->nmax;
-  memory->grow(rho_p, nmax_eval, "csph:rho_eval");
-  memory->grow(e_p, nmax_eval, "csph:e_eval");
-  memory->grow(vp, nmax_eval, 3, "csph:v_eval");
-}
-
 void FixCSPH::check_state(const double *rho, const double *e, const char *where)
 {
   for (int i = 0; i < atom->nlocal; i++) {
@@ -283,22 +283,37 @@ void FixCSPH::comm_state()
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   a run continues the last one when the state (v, rho, e, masses) is unchanged since it
+   ended: the rates are evaluated at the stored evaluation state of its last step, as that
+   step did.  Otherwise (first run, set/velocity/read_data in between) at the current state.
+------------------------------------------------------------------------- */
+
 void FixCSPH::setup_pre_force(int)
 {
-  grow_eval();
   double *rho = this->rho();
   double *e = this->e();
   double **v = atom->v;
   check_state(rho, e, "initial state");
-  for (int i = 0; i < atom->nlocal; i++) {
-    rho_p[i] = rho[i];
-    e_p[i] = e[i];
-    vp[i][0] = v[i][0];
-    vp[i][1] = v[i][1];
-    vp[i][2] = v[i][2];
+  const bool unchanged = have_state && hash_state() == state_hash;
+  if (have_state && !unchanged && comm->me == 0)
+    utils::logmesg(lmp, "Fix csph: state changed since the last run: rates at the current "
+                        "state{}\n", adaptive ? ", time step chosen anew" : "");
+  setup_mode = unchanged ? SETUP_CONTINUE : SETUP_FRESH;
+  double *rho_p = rho_eval();
+  double **vp = v_eval();
+  if (!unchanged) {
+    double *epred = atom->dvector[iepred];
+    for (int i = 0; i < atom->nlocal; i++) {
+      rho_p[i] = rho[i];
+      epred[i] = e[i];
+      vp[i][0] = v[i][0];
+      vp[i][1] = v[i][1];
+      vp[i][2] = v[i][2];
+    }
   }
   if (!summation_flag) {
-    eos_local(rho_p, e_p);
+    eos_local(rho_p, e_eval());
     comm_state();
   }
 }
@@ -327,13 +342,24 @@ void FixCSPH::post_force(int)
 void FixCSPH::setup(int vflag)
 {
   post_force(vflag);
-  if (summation_flag) {
+  // without setup_pre_force ("run N pre no") the rates of the last step are kept: continue
+  const bool fresh = setup_mode == SETUP_FRESH;
+  if (setup_mode == SETUP_CONTINUE) eos_local(rho(), e());    // P, c of the state, for output
+  setup_mode = SETUP_NONE;
+  if (fresh && summation_flag) {
     // keep the summed density as the state
     double *rho = this->rho();
+    const double *rho_p = rho_eval();
     for (int i = 0; i < atom->nlocal; i++) rho[i] = rho_p[i];
   }
-  if (adaptive) choose_dt(true);
-  dt_pending = adaptive;    // forces of fixes set up after this one are not in f yet
+  if (!adaptive) return;
+  if (fresh || dt_next <= 0.0) {
+    choose_dt(true);
+    dt_pending = true;    // forces of fixes set up after this one are not in f yet
+  } else {
+    set_dt(dt_next);    // the step the last run chose for its next step
+    dt_pending = false;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -391,24 +417,23 @@ void FixCSPH::initial_integrate(int)
 
 void FixCSPH::pre_force(int)
 {
-  grow_eval();
   const double dtf = 0.5 * update->dt;
-  const double *epred = atom->dvector[iepred];
   double **v = atom->v;
   double **acc = atom->darray[iacc];
   const double *rho = this->rho();
-  const double *e = this->e();
   const double *drho = this->drho();
   const int *mask = atom->mask;
+  double *rho_p = rho_eval();
+  double **vp = v_eval();
 
+  // e of the predicted state is epred (energy equation) or e (barotropic): see e_eval()
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (int k = 0; k < 3; k++) vp[i][k] = v[i][k] + dtf * acc[i][k];
     rho_p[i] = summation_flag ? rho[i] : rho[i] + dtf * drho[i];
-    e_p[i] = energy_flag ? epred[i] : e[i];
   }
   if (!summation_flag) {
-    eos_local(rho_p, e_p);
+    eos_local(rho_p, e_eval());
     comm_state();
   }
 }
@@ -503,6 +528,11 @@ void FixCSPH::choose_dt(bool first)
                "atom {}",
                dt, collapse, update->ntimestep, all.tag);
 
+  set_dt(dt);
+}
+
+void FixCSPH::set_dt(double dt)
+{
   if (dt == update->dt) return;
   update->update_time();
   update->dt = dt;
@@ -514,10 +544,90 @@ void FixCSPH::choose_dt(bool first)
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   the end state of a run (and, for a restart during a run, of the step): its hash tells a
+   later run whether to continue; the hash is of bit patterns, so it is independent of how
+   the atoms are distributed over the ranks and in which order they are stored
+------------------------------------------------------------------------- */
+
+static inline uint64_t mix64(uint64_t z)
+{
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+static inline uint64_t mixd(uint64_t h, double x)
+{
+  uint64_t b;
+  memcpy(&b, &x, sizeof(b));
+  return mix64(h ^ b);
+}
+
+uint64_t FixCSPH::hash_state() const
+{
+  const double *rho = this->rho();
+  const double *e = this->e();
+  double **v = atom->v;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  uint64_t mine = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    uint64_t h = mix64((uint64_t) atom->tag[i] * 64 + (uint64_t) atom->type[i]);
+    h = mixd(mixd(mixd(h, v[i][0]), v[i][1]), v[i][2]);
+    h = mixd(mixd(h, rho[i]), e[i]);
+    h = mixd(h, rmass ? rmass[i] : mass[atom->type[i]]);    // the value, however it is stored
+    mine += h;    // order-independent, wraps
+  }
+  MPI_Allreduce(&mine, &all, 1, MPI_UINT64_T, MPI_SUM, world);
+  return all;
+}
+
+void FixCSPH::post_run()
+{
+  state_hash = hash_state();
+  have_state = true;
+  // a run without steps (run 0) chose dt from the pair forces only: choose again next run
+  dt_next = dt_pending ? 0.0 : update->dt;
+}
+
+void FixCSPH::write_restart(FILE *fp)
+{
+  // during a run (restart every N steps) the state of the current step; between runs the one
+  // the last run ended with (a set/velocity since then makes the restarted run start afresh)
+  const bool now = update->whichflag != 0;
+  const uint64_t hash = now ? hash_state() : state_hash;
+  double list[4];
+  list[0] = (now || have_state) ? 1.0 : 0.0;
+  memcpy(&list[1], &hash, sizeof(double));    // the 64 bits, not a value
+  list[2] = now ? (dt_pending ? 0.0 : update->dt) : dt_next;
+  list[3] = dt_first;
+  if (comm->me == 0) {
+    int size = sizeof(list);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(list), 1, fp);
+  }
+}
+
+void FixCSPH::restart(char *buf)
+{
+  double list[4];
+  memcpy(list, buf, sizeof(list));
+  have_state = list[0] != 0.0;
+  memcpy(&state_hash, &list[1], sizeof(double));
+  dt_next = list[2];
+  dt_first = list[3];
+}
+
+/* ---------------------------------------------------------------------- */
+
 int FixCSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
   const double *p = this->p();
   const double *c = this->c();
+  const double *rho_p = rho_eval();
+  double **vp = v_eval();
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list[k];
@@ -535,6 +645,8 @@ void FixCSPH::unpack_forward_comm(int n, int first, double *buf)
 {
   double *p = this->p();
   double *c = this->c();
+  double *rho_p = rho_eval();
+  double **vp = v_eval();
   int m = 0;
   for (int i = first; i < first + n; i++) {
     rho_p[i] = buf[m++];
@@ -548,5 +660,5 @@ void FixCSPH::unpack_forward_comm(int n, int first, double *buf)
 
 double FixCSPH::memory_usage()
 {
-  return (double) nmax_eval * 5 * sizeof(double) + (double) nmax_fpair * 3 * sizeof(double);
+  return (double) nmax_fpair * 3 * sizeof(double);
 }

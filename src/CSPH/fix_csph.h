@@ -17,8 +17,8 @@ FixStyle(csph,FixCSPH);
 #include "csph_riemann.h"
 #include "fix.h"
 
+#include <cstdint>
 #include <string>
-
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -43,17 +43,20 @@ class FixCSPH : public Fix {
   void post_force(int) override;
   void final_integrate() override;
   void end_of_step() override;
+  void post_run() override;
   void reset_dt() override {}
+  void write_restart(FILE *) override;
+  void restart(char *) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
 
   // state for the pair style (valid for local + ghost atoms after pre_force)
-  double *rho_eval() const { return rho_p; }
-  double *e_eval() const { return e_p; }
+  double *rho_eval() const;
+  double *e_eval() const;
   double *p() const;
   double *c() const;
-  double **v_eval() const { return vp; }
+  double **v_eval() const;
   double *drho() const;
   double *de() const;
   double *rho() const;
@@ -70,11 +73,9 @@ class FixCSPH : public Fix {
 
  private:
   char *id_state;    // internal fix property/atom
-  int irho, ie, ip, ic, idrho, ide, iacc, iepred;
+  int irho, ie, ip, ic, idrho, ide, iacc, iepred, irhoe, ive;
   double cfl, fcfl, vcfl, dtmax, dtmin, dt_collapse;
   bool adaptive, summation_flag, energy_flag, riemann_density;
-  int nmax_eval;
-  double *rho_p, *e_p, **vp;
   int nmax_fpair;
   double **fpair;    // pair forces of the last evaluation (local atoms)
   bool external_forces;    // a fix after this one adds forces in post_force
@@ -86,7 +87,14 @@ class FixCSPH : public Fix {
   double dt_first;
   bool dt_pending;
 
-  void grow_eval();
+  // continuation: a new run evaluates the rates at the stored evaluation state of the last
+  // step (and keeps its dt) when the state is the one the last run ended with
+  enum { SETUP_NONE, SETUP_CONTINUE, SETUP_FRESH } setup_mode;
+  bool have_state;         // a run (or run 0) ended, or a restart brought its end state
+  uint64_t state_hash;     // of the state at the end of that run
+  double dt_next;          // the time step chosen at the end of that run
+  uint64_t hash_state() const;
+  void set_dt(double);
   void check_state(const double *rho, const double *e, const char *where);
   void choose_dt(bool first);
 };

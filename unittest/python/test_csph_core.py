@@ -136,9 +136,11 @@ def test_mpi_ranks_equal(run, nprocs, tmp_path):
                                   "solver hllc order 2 h adaptive 1.3"])
 def test_restart_continues_exactly(run, tmp_path, pair):
     """write_restart / read_restart: the pair settings (h adaptive, walls) and the per-atom
-    state come back; the continued run equals the uninterrupted one."""
-    first = periodic_gas(steps=100, pair=pair) + "write_restart csph.restart\nrun 100\n"
-    a = run(first, cwd=tmp_path)
+    state come back; the continued run equals the uninterrupted one (not only the split
+    run 100 + write_restart + run 100 of one instance)."""
+    first = periodic_gas(steps=100, pair=pair) + "write_restart csph.restart\n"
+    assert_ok(run(first, cwd=tmp_path, log="log.first"))
+    a = run(periodic_gas(steps=200, pair=pair), cwd=tmp_path)
     assert_ok(a)
     again = """
 units lj
@@ -158,7 +160,8 @@ run 100
     assert_ok(b)
     ca, cb = cols(a), cols(b)
     assert ca["Step"][-1] == cb["Step"][-1] == 200
-    close(ca, cb, rel=1e-14)
+    assert list(ca["Step"][-2:]) == list(cb["Step"]) == [100, 200]
+    close({k: v[-2:] for k, v in ca.items()}, cb, rel=1e-14)
 
 
 def lattice_input(dim, kernel, h, what):

@@ -1,0 +1,182 @@
+"""fix csph continuation: one run of 2N steps, two runs of N steps, and N steps + write_restart
++ (new LAMMPS) read_restart + N steps give the same trajectory to round-off, with fixed and
+adaptive dt, order 1 and 2, continuity and summation density, on 1 and 2 ranks.  A change of
+the state between runs (velocity, set) is taken as a new start at that state: it equals a
+first run from a data file of that state.
+
+The relative differences (max |a - b| / max |a| per quantity) are printed (pytest -s)."""
+import numpy as np
+import pytest
+
+N = 20
+TOL = 1e-13
+
+BOX = """
+units lj
+dimension 2
+atom_style atomic
+boundary p p p
+variable dx equal 0.1
+variable L equal 12*v_dx
+region box block 0 $(v_L) 0 $(v_L) -0.5 0.5 units box
+create_box 1 box
+"""
+
+SETUP = """
+mass 1 $(v_dx^2)
+fix hub all csph {hub}
+fix eos all csph/eos 1 ideal/gas 1.4
+"""
+
+STATE = """
+lattice sq $(1.0/v_dx^2) origin 0.5 0.5 0.0
+create_atoms 1 box
+displace_atoms all random 0.01 0.01 0.0 4871 units box
+variable rho atom 1.0+0.2*sin(2*PI*x/v_L)*cos(2*PI*y/v_L)
+variable e atom 2.5+0.4*cos(2*PI*x/v_L)
+variable vx atom 0.3*sin(2*PI*y/v_L)
+variable vy atom 0.2*cos(2*PI*x/v_L)*sin(4*PI*y/v_L)
+set type 1 d_csph_rho v_rho
+set type 1 d_csph_e v_e
+velocity all set v_vx v_vy 0.0
+"""
+
+PAIR = """
+pair_style csph {pair}
+pair_coeff * * $(1.6*v_dx)
+neighbor $(0.3*v_dx) bin
+neigh_modify every 1 delay 0 check yes
+timestep 0.004
+thermo 10
+thermo_style custom step time dt
+thermo_modify format float %.17g
+"""
+
+# the same physics after read_restart (box, atoms, masses and the state from the file)
+RESTARTED = """
+units lj
+dimension 2
+variable dx equal 0.1
+read_restart c.restart
+fix hub all csph {hub}
+fix eos all csph/eos 1 ideal/gas 1.4
+""" + PAIR
+
+DUMP = ("write_dump all custom {name} id x y z vx vy vz d_csph_rho d_csph_e "
+        "modify sort id format float %.17g\n")
+
+CASES = [
+    ("adaptive no", "solver acoustic order 1"),
+    ("", "solver hllc order 2 limiter minmod"),
+    ("density summation", "solver hllc order 1"),
+    ("density summation adaptive no", "solver acoustic order 2 limiter vanleer"),
+]
+
+
+def first(hub, pair):
+    return BOX + SETUP.format(hub=hub) + STATE + PAIR.format(pair=pair)
+
+
+def load(path):
+    d = np.loadtxt(path, skiprows=9)
+    return {"x": d[:, 1:4], "v": d[:, 4:7], "rho": d[:, 7], "e": d[:, 8]}
+
+
+def rel(a, b):
+    return max(float(np.max(np.abs(a[k] - b[k])) / np.max(np.abs(a[k]))) for k in a)
+
+
+def rows(res):
+    """{step: (time, dt)} over all runs of a log."""
+    return {int(r["Step"]): (r["Time"], r["Dt"]) for block in res.thermo for r in block}
+
+
+def check_ok(res):
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+@pytest.mark.parametrize("hub,pair", CASES)
+def test_split_and_restart_equal_one_run(run, tmp_path, hub, pair, nprocs):
+    one = run(first(hub, pair) + f"run {2 * N}\n" + DUMP.format(name="one.dump"),
+              nprocs=nprocs, cwd=tmp_path, log="log.one")
+    check_ok(one)
+    split = run(first(hub, pair) + f"run {N}\nwrite_restart c.restart\nrun {N}\n"
+                + DUMP.format(name="split.dump"), nprocs=nprocs, cwd=tmp_path, log="log.split")
+    check_ok(split)
+    again = run(RESTARTED.format(hub=hub, pair=pair) + f"run {N}\n"
+                + DUMP.format(name="restart.dump"), nprocs=nprocs, cwd=tmp_path, log="log.restart")
+    check_ok(again)
+    assert "state changed" not in split.stdout + again.stdout
+
+    a = load(tmp_path / "one.dump")
+    d_split = rel(a, load(tmp_path / "split.dump"))
+    d_restart = rel(a, load(tmp_path / "restart.dump"))
+    print(f"\n[{hub or 'adaptive'} | {pair} | np {nprocs}] split {d_split:.2e} "
+          f"restart {d_restart:.2e}")
+    assert d_split <= TOL
+    assert d_restart <= TOL
+    # the trajectory moved: the comparison is not of a state with itself
+    assert rel(a, load(tmp_path / "restart.dump")) < rel(a, {k: 0 * v for k, v in a.items()})
+
+    # thermo: time and dt of every output step, including the setup rows of the second run
+    r1, r2, r3 = rows(one), rows(split), rows(again)
+    assert sorted(r3) == [N, N + 10, 2 * N]
+    for step in (N, N + 10, 2 * N):
+        for got in (r2[step], r3[step]):
+            assert got[0] == pytest.approx(r1[step][0], rel=TOL, abs=0)
+            assert got[1] == pytest.approx(r1[step][1], rel=TOL, abs=0)
+    if "adaptive no" in hub:
+        assert r1[2 * N][1] == 0.004
+    else:
+        assert r1[2 * N][1] != r1[0][1]    # dt is chosen
+
+
+CHANGES = {
+    "velocity": "variable vnew atom vx+0.05*cos(2*PI*y/v_L)\nvelocity all set v_vnew NULL NULL\n",
+    "set": "variable enew atom d_csph_e*1.1\nset group all d_csph_e v_enew\n",
+}
+
+
+@pytest.mark.parametrize("change", sorted(CHANGES))
+@pytest.mark.parametrize("hub,pair", [CASES[0], CASES[1]])
+def test_change_between_runs_is_a_new_start(run, tmp_path, hub, pair, change):
+    """velocity / set between runs change the state the next run starts from: its rates are
+    evaluated at the new state (and adaptive dt chosen anew), as in a first run from a data
+    file of that state."""
+    text = first(hub, pair) + f"run {N}\n" + CHANGES[change]
+    cont = run(text + f"run {N}\n" + DUMP.format(name="cont.dump"), cwd=tmp_path, log="log.c")
+    check_ok(cont)
+    assert "Fix csph: state changed since the last run" in cont.stdout
+    wrote = run(text + "write_data changed.data\n", cwd=tmp_path, log="log.w")
+    check_ok(wrote)
+    fresh = run(BOX + SETUP.format(hub=hub)
+                + "read_data changed.data add merge fix hub_CSPH_STATE NULL hub_CSPH_STATE\n"
+                + PAIR.format(pair=pair) + f"run {N}\n" + DUMP.format(name="fresh.dump"),
+                cwd=tmp_path, log="log.f")
+    check_ok(fresh)
+    a, b = load(tmp_path / "cont.dump"), load(tmp_path / "fresh.dump")
+    d = rel(a, b)
+    print(f"\n[{change} | {hub or 'adaptive'}] after change vs fresh start {d:.2e}")
+    assert d <= TOL
+    # and the change mattered: without it the run ends elsewhere
+    plain = run(first(hub, pair) + f"run {2 * N}\n" + DUMP.format(name="plain.dump"),
+                cwd=tmp_path, log="log.p")
+    check_ok(plain)
+    assert rel(a, load(tmp_path / "plain.dump")) > 1e-6
+
+
+@pytest.mark.parametrize("hub,pair", [CASES[1], CASES[2]])
+def test_restart_written_during_a_run_continues(run, tmp_path, hub, pair):
+    """restart N (files written inside a run) continues from that step like write_restart."""
+    one = run(first(hub, pair) + f"restart {N} c.restart.*\nrun {2 * N}\n"
+              + DUMP.format(name="one.dump"), nprocs=2, cwd=tmp_path, log="log.one")
+    check_ok(one)
+    again = run(RESTARTED.replace("c.restart", f"c.restart.{N}").format(hub=hub, pair=pair)
+                + f"run {N}\n" + DUMP.format(name="restart.dump"), cwd=tmp_path,
+                log="log.restart")
+    check_ok(again)
+    assert "state changed" not in again.stdout
+    d = rel(load(tmp_path / "one.dump"), load(tmp_path / "restart.dump"))
+    print(f"\n[restart {N} | {hub or 'adaptive'}] {d:.2e}")
+    assert d <= TOL
