@@ -155,7 +155,10 @@ void CommVD3::rebuild()
       j = -1;    // check again against all earlier ones
     }
 
-  VD3::compute_cell(vbox, nprocs, gen.data(), wgt.data(), me, mycell);
+  // every rank builds every cell from the same generators (identical on all ranks), so the
+  // pieces and planes of the other ranks need no gather
+  VD3::compute_cells(vbox, nprocs, gen.data(), wgt.data(), cells);
+  mycell = cells[me];
 
   // home image of every generator: the one in [L/2, 3L/2), so that atoms are unwrapped
   // into it by 0 or +L only (see unwrap())
@@ -163,49 +166,41 @@ void CommVD3::rebuild()
   for (int i = 0; i < nprocs; i++)
     for (int k = 0; k < 3; k++)
       if (vbox.images[k] && genfrac[3 * i + k] < 0.5) home[3 * i + k] = vbox.prd[k];
-  VD3::Cell hcell = mycell;
-  for (int k = 0; k < 3; k++) {
-    const double h = home[3 * me + k];
-    hcell.g[k] += h;
-    hcell.bbox[k] += h;
-    hcell.bbox[3 + k] += h;
-    for (std::size_t v = k; v < hcell.verts.size(); v += 3) hcell.verts[v] += h;
-  }
 
-  double pad = std::max(vbox.prd[0], std::max(vbox.prd[1], vbox.prd[2]));
-  std::vector<double> mine;
-  VD3::cell_pieces(vbox, hcell, pad, mine);
-
-  auto gather = [&](const std::vector<double> &local, std::vector<double> &all,
-                    std::vector<int> &start) {
-    int n = local.size();
-    std::vector<int> counts(nprocs);
-    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-    start.assign(nprocs, 0);
-    for (int i = 1; i < nprocs; i++) start[i] = start[i - 1] + counts[i - 1];
-    all.resize(start[nprocs - 1] + counts[nprocs - 1]);
-    MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), start.data(),
-                   MPI_DOUBLE, world);
-    return counts;
-  };
-  std::vector<int> counts = gather(mine, allpieces, piecestart);
-  npieces.resize(nprocs);
+  const double pad = std::max(vbox.prd[0], std::max(vbox.prd[1], vbox.prd[2]));
+  std::vector<double> mine, piece;
+  allpieces.clear();
+  allcells.clear();
+  npieces.assign(nprocs, 0);
+  piecestart.assign(nprocs, 0);
+  cellstart.assign(nprocs, 0);
   for (int i = 0; i < nprocs; i++) {
-    npieces[i] = counts[i] / VD3::PIECE;
-    piecestart[i] /= VD3::PIECE;
-  }
+    VD3::Cell hcell = cells[i];
+    for (int k = 0; k < 3; k++) {
+      const double h = home[3 * i + k];
+      hcell.g[k] += h;
+      hcell.bbox[k] += h;
+      hcell.bbox[3 + k] += h;
+      for (std::size_t v = k; v < hcell.verts.size(); v += 3) hcell.verts[v] += h;
+    }
+    VD3::cell_pieces(vbox, hcell, pad, piece);
+    if (i == me) mine = piece;
+    piecestart[i] = allpieces.size() / VD3::PIECE;
+    npieces[i] = piece.size() / VD3::PIECE;
+    allpieces.insert(allpieces.end(), piece.begin(), piece.end());
 
-  // every rank's cell planes and vertices, for the ghost zones
-  std::vector<double> packed(hcell.g, hcell.g + 3);
-  int nplane = 0;
-  for (const auto &f : hcell.faces)
-    if (f.nbr >= 0) nplane++;
-  packed.push_back(nplane);
-  packed.push_back(hcell.verts.size() / 3);
-  for (const auto &f : hcell.faces)
-    if (f.nbr >= 0) packed.insert(packed.end(), {f.n[0], f.n[1], f.n[2], f.d});
-  packed.insert(packed.end(), hcell.verts.begin(), hcell.verts.end());
-  gather(packed, allcells, cellstart);
+    // cell planes and vertices, for the ghost zones: g, nplanes, nverts, planes, verts
+    cellstart[i] = allcells.size();
+    allcells.insert(allcells.end(), hcell.g, hcell.g + 3);
+    int nplane = 0;
+    for (const auto &f : hcell.faces)
+      if (f.nbr >= 0) nplane++;
+    allcells.push_back(nplane);
+    allcells.push_back(hcell.verts.size() / 3);
+    for (const auto &f : hcell.faces)
+      if (f.nbr >= 0) allcells.insert(allcells.end(), {f.n[0], f.n[1], f.n[2], f.d});
+    allcells.insert(allcells.end(), hcell.verts.begin(), hcell.verts.end());
+  }
 
   // sub-box = bounding box of my cell's home image, which may lie partly or wholly beyond
   // the box (atoms are stored unwrapped in it); mysplit gets its part inside the box
@@ -289,7 +284,7 @@ int CommVD3::coord2proc(double *x, int &igx, int &igy, int &igz)
    a ghost zone = a piece box of that rank grown by the ghost cutoff
 ------------------------------------------------------------------------- */
 
-void CommVD3::build_links(double cut)
+void CommVD3::links_between(int src, int dst, double cut, std::vector<Link> &out) const
 {
   const double eps = SMALL * std::max(vbox.prd[0], std::max(vbox.prd[1], vbox.prd[2]));
   int lim[3];
@@ -297,10 +292,8 @@ void CommVD3::build_links(double cut)
   // around periodic faces a ghost can be two box lengths away from its owner
   for (int k = 0; k < 3; k++) lim[k] = vbox.periodic[k] ? (vbox.images[k] ? 2 : 1) : 0;
 
-  links.clear();
-  std::vector<std::vector<int>> byproc(nprocs);
-  const double *mine = allpieces.data() + VD3::PIECE * piecestart[me];
-  const double *mycellp = allcells.data() + cellstart[me];
+  const double *mine = allpieces.data() + VD3::PIECE * piecestart[src];
+  const double *mycellp = allcells.data() + cellstart[src];
 
   // true if all vertices of cell a, moved by off, lie beyond one grown plane of cell b
   auto separated = [&](const double *ca, const double *off, const double *cb) {
@@ -319,67 +312,84 @@ void CommVD3::build_links(double cut)
     return false;
   };
 
-  for (int b = 0; b < nprocs; b++) {
-    const double *theirs = allpieces.data() + VD3::PIECE * piecestart[b];
-    const double *bcell = allcells.data() + cellstart[b];
-    const int nplb = bcell[3];
-    for (int i = -lim[0]; i <= lim[0]; i++)
-      for (int j = -lim[1]; j <= lim[1]; j++)
-        for (int l = -lim[2]; l <= lim[2]; l++) {
-          if (b == me && i == 0 && j == 0 && l == 0) continue;
-          Link link;
-          link.proc = b;
-          link.shift[0] = i;
-          link.shift[1] = j;
-          link.shift[2] = l;
-          for (int t = 0; t < npieces[b]; t++) {
-            const double *pt = theirs + VD3::PIECE * t;
-            Zone zone;
-            for (int k = 0; k < 3; k++) {
-              zone.box[k] = pt[k] - cut - eps - link.shift[k] * vbox.prd[k];
-              zone.box[3 + k] = pt[3 + k] + cut + eps - link.shift[k] * vbox.prd[k];
-            }
-            bool touch = false;
-            for (int u = 0; u < npieces[me] && !touch; u++) {
-              const double *pu = mine + VD3::PIECE * u;
-              touch = true;
-              for (int k = 0; k < 3; k++)
-                if (pu[k] - eps > zone.box[3 + k] || pu[3 + k] + eps < zone.box[k]) touch = false;
-              if (!touch) continue;
-              // separating planes: my image (U + S) against their image T, both ways
-              double off[3], back[3];
-              for (int k = 0; k < 3; k++) {
-                off[k] = (pu[6 + k] + link.shift[k] - pt[6 + k]) * vbox.prd[k];
-                back[k] = -off[k];
-              }
-              if (separated(mycellp, off, bcell) || separated(bcell, back, mycellp)) touch = false;
-            }
+  const int b = dst;
+  const double *theirs = allpieces.data() + VD3::PIECE * piecestart[b];
+  const double *bcell = allcells.data() + cellstart[b];
+  const int nplb = bcell[3];
+  for (int i = -lim[0]; i <= lim[0]; i++)
+    for (int j = -lim[1]; j <= lim[1]; j++)
+      for (int l = -lim[2]; l <= lim[2]; l++) {
+        if (b == src && i == 0 && j == 0 && l == 0) continue;
+        Link link;
+        link.proc = b;
+        link.shift[0] = i;
+        link.shift[1] = j;
+        link.shift[2] = l;
+        for (int t = 0; t < npieces[b]; t++) {
+          const double *pt = theirs + VD3::PIECE * t;
+          Zone zone;
+          for (int k = 0; k < 3; k++) {
+            zone.box[k] = pt[k] - cut - eps - link.shift[k] * vbox.prd[k];
+            zone.box[3 + k] = pt[3 + k] + cut + eps - link.shift[k] * vbox.prd[k];
+          }
+          bool touch = false;
+          for (int u = 0; u < npieces[src] && !touch; u++) {
+            const double *pu = mine + VD3::PIECE * u;
+            touch = true;
+            for (int k = 0; k < 3; k++)
+              if (pu[k] - eps > zone.box[3 + k] || pu[3 + k] + eps < zone.box[k]) touch = false;
             if (!touch) continue;
-            // in my frame x: n.(x + S L - g_b - T L) <= d + cut
-            for (int f = 0; f < nplb; f++) {
-              const double *pl = bcell + 5 + 4 * f;
-              double c = pl[3] + cut + eps;
-              for (int k = 0; k < 3; k++)
-                c += pl[k] * (bcell[k] + (pt[6 + k] - link.shift[k]) * vbox.prd[k]);
-              zone.planes.insert(zone.planes.end(), {pl[0], pl[1], pl[2], c});
+            // separating planes: my image (U + S) against their image T, both ways
+            double off[3], back[3];
+            for (int k = 0; k < 3; k++) {
+              off[k] = (pu[6 + k] + link.shift[k] - pt[6 + k]) * vbox.prd[k];
+              back[k] = -off[k];
             }
-            link.zones.push_back(zone);
+            if (separated(mycellp, off, bcell) || separated(bcell, back, mycellp)) touch = false;
           }
-          if (!link.zones.empty()) {
-            byproc[b].push_back(links.size());
-            links.push_back(link);
+          if (!touch) continue;
+          // in my frame x: n.(x + S L - g_b - T L) <= d + cut
+          for (int f = 0; f < nplb; f++) {
+            const double *pl = bcell + 5 + 4 * f;
+            double c = pl[3] + cut + eps;
+            for (int k = 0; k < 3; k++)
+              c += pl[k] * (bcell[k] + (pt[6 + k] - link.shift[k]) * vbox.prd[k]);
+            zone.planes.insert(zone.planes.end(), {pl[0], pl[1], pl[2], c});
           }
+          link.zones.push_back(zone);
         }
+        if (!link.zones.empty()) out.push_back(link);
+      }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CommVD3::build_links(double cut)
+{
+  // my links, and how many links each rank sends me: all ranks have all cells, so the
+  // receive counts come from the senders' link test run here (no all-to-all)
+  links.clear();
+  std::vector<std::vector<int>> byproc(nprocs);
+  std::vector<int> nsendto(nprocs), nrecvfrom(nprocs);
+  std::vector<Link> theirs;
+  for (int b = 0; b < nprocs; b++) {
+    const std::size_t first = links.size();
+    links_between(me, b, cut, links);
+    for (std::size_t k = first; k < links.size(); k++) byproc[b].push_back(k);
+    nsendto[b] = links.size() - first;
+    if (b == me) {
+      nrecvfrom[b] = nsendto[b];
+      continue;
+    }
+    theirs.clear();
+    links_between(b, me, cut, theirs);
+    nrecvfrom[b] = theirs.size();
   }
   nlinks = links.size();
 
-  // how many links each rank sends me. All links to other ranks go into swap 0: MPI keeps
-  // the order of messages between two ranks, so the k-th send matches the k-th posted recv.
-  // CommTiled allows one copy to self per swap, so self links k > 0 get swaps of their own.
-  std::vector<int> nsendto(nprocs), nrecvfrom(nprocs);
-  for (int b = 0; b < nprocs; b++) nsendto[b] = byproc[b].size();
-  MPI_Alltoall(nsendto.data(), 1, MPI_INT, nrecvfrom.data(), 1, MPI_INT, world);
-
+  // All links to other ranks go into swap 0: MPI keeps the order of messages between two
+  // ranks, so the k-th send matches the k-th posted recv. CommTiled allows one copy to self
+  // per swap, so self links k > 0 get swaps of their own.
   int nother = 0, nrother = 0;
   for (int b = 0; b < nprocs; b++)
     if (b != me) nother += nsendto[b], nrother += nrecvfrom[b];

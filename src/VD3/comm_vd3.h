@@ -54,6 +54,7 @@ class CommVD3 : public CommTiled {
   const std::vector<double> &generators() const { return gen; }
   const std::vector<double> &weights() const { return wgt; }
   const VD3::Cell &cell() { return mycell; }
+  const std::vector<VD3::Cell> &all_cells() const { return cells; }
   const VD3::Box &box() const { return vbox; }
 
   void rebuild();               // cells, sub-box, from the current generators and box
@@ -75,6 +76,7 @@ class CommVD3 : public CommTiled {
   std::vector<double> genfrac, gen, wgt;
   VD3::Box vbox;
   VD3::Cell mycell;
+  std::vector<VD3::Cell> cells;     // all ranks' cells (the same on every rank)
   std::vector<double> allpieces;    // pieces of all ranks (VD3::PIECE doubles each)
   std::vector<int> npieces, piecestart;
   std::vector<double> allcells;     // all ranks' cells: g, nplanes, nverts, planes, verts
@@ -120,6 +122,7 @@ class CommVD3 : public CommTiled {
   void set_vbox();
   void set_subbox();
   void build_links(double);
+  void links_between(int src, int dst, double cut, std::vector<Link> &out) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -182,9 +182,7 @@ void FixVD3Balance::setup_pre_exchange()
   iterate(frac, c->weights(), ninitial, 1);
   c->set_generators(frac, c->weights());
   nrebalance += 1.0;
-  double dt = platform::walltime() - t0, dtmax;
-  MPI_Allreduce(&dt, &dtmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  cost += dtmax;
+  cost += platform::walltime() - t0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -238,14 +236,17 @@ void FixVD3Balance::pre_neighbor()
 
 void FixVD3Balance::statistics()
 {
-  bigint n = vd3()->nmigrated, ntot;
-  MPI_Allreduce(&n, &ntot, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  migrated = ntot;
-  double g = atom->nghost, nl = atom->nlocal;
-  MPI_Allreduce(&g, &ghostmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(&g, &ghostsum, 1, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(&nl, &nlocalmin, 1, MPI_DOUBLE, MPI_MIN, world);
-  MPI_Allreduce(&nl, &nlocalmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  // two reductions instead of five (min as max of the negative)
+  const double nl = atom->nlocal;
+  double mx[3] = {(double) atom->nghost, nl, -nl}, out[3];
+  double sm[2] = {(double) vd3()->nmigrated, (double) atom->nghost}, tot[2];
+  MPI_Allreduce(mx, out, 3, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(sm, tot, 2, MPI_DOUBLE, MPI_SUM, world);
+  ghostmax = out[0];
+  nlocalmax = out[1];
+  nlocalmin = -out[2];
+  migrated = tot[0];
+  ghostsum = tot[1];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -311,81 +312,86 @@ void FixVD3Balance::rebalance()
 {
   const double t0 = platform::walltime();
   CommVD3 *c = vd3();
-  const int nprocs = comm->nprocs, me = comm->me;
+  const int nprocs = comm->nprocs;
+  const VD3::Box &box = c->box();
+  const VD3::Cell &cell = c->cell();
 
-  const double mine = local_load();
-  local_load_last = mine;
-  std::vector<double> load(nprocs);
-  MPI_Allgather(&mine, 1, MPI_DOUBLE, load.data(), 1, MPI_DOUBLE, world);
+  // my load, the drift of my matter and the offset of my atoms' centroid from my generator
+  // (stored near it or one box length up) in one gather: every rank then moves every
+  // generator itself, from the cells it already has (no second gather of the positions)
+  double mine[8] = {local_load(), drift[0], drift[1], drift[2], 0.0, 0.0, 0.0, 0.0};
+  local_load_last = mine[0];
+  if (compact > 0.0 && atom->nlocal > 0) {
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int k = 0; k < 3; k++) mine[4 + k] += atom->x[i][k];
+    for (int k = 0; k < 3; k++) {
+      double d = mine[4 + k] / atom->nlocal - cell.g[k];
+      if (box.periodic[k]) d -= box.prd[k] * std::round(d / box.prd[k]);
+      mine[4 + k] = d;
+    }
+    mine[7] = 1.0;
+  }
+  drift[0] = drift[1] = drift[2] = 0.0;
+  std::vector<double> all(8 * nprocs), load(nprocs);
+  MPI_Allgather(mine, 8, MPI_DOUBLE, all.data(), 8, MPI_DOUBLE, world);
   double lsum = 0.0, lmax = 0.0;
-  for (double l : load) lsum += l, lmax = std::max(lmax, l);
+  for (int p = 0; p < nprocs; p++) {
+    load[p] = all[8 * p];
+    lsum += load[p];
+    lmax = std::max(lmax, load[p]);
+  }
   imbalance = lsum > 0.0 ? lmax * nprocs / lsum : 1.0;
 
-  const VD3::Cell &cell = c->cell();
-  const VD3::Box &box = c->box();
   // inside the tolerance only the matter is followed: no balancing move, no migration for it
   const bool balance = imbalance > thresh;
-  double dg[3] = {0.0, 0.0, 0.0}, dw = 0.0;
-  const int nface = balance ? balance_shift(cell, load, dg, dw) : 0;
-
-  double dr[3];
-  for (int k = 0; k < 3; k++) dr[k] = flow * drift[k] + (power ? 0.0 : sigma * dg[k]);
-  if (compact > 0.0 && balance && atom->nlocal > 0) {
-    // toward the centroid of my atoms (stored near my generator or one box length up): keeps
-    // the cells round, as in a centroidal Voronoi tessellation
-    double cen[3] = {0.0, 0.0, 0.0};
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int k = 0; k < 3; k++) cen[k] += atom->x[i][k];
-    for (int k = 0; k < 3; k++) {
-      double d = cen[k] / atom->nlocal - cell.g[k];
-      if (box.periodic[k]) d -= box.prd[k] * std::round(d / box.prd[k]);
-      dr[k] += compact * d;
-    }
-  }
-  if (box.dimension == 2) dr[2] = 0.0;
-  if (c->slab >= 0) dr[c->slab] = 0.0;
-  drift[0] = drift[1] = drift[2] = 0.0;
-
-  double mynew[4];
-  for (int k = 0; k < 3; k++) mynew[k] = (cell.g[k] + dr[k] - box.lo[k]) / box.prd[k];
-  double w = c->weights()[me];
-  if (power) {
-    // the face to neighbour j moves by (dw_i - dw_j) / (2 |g_i - g_j|): averaged over the
-    // faces, as every neighbour changes its weight too; a vanished cell takes the largest
-    // weight again so that it reappears
-    if (nface) w += 0.5 * sigma * dw / nface;
-    if (cell.empty) w = *std::max_element(c->weights().begin(), c->weights().end());
-  }
-  mynew[3] = w;
-  std::vector<double> all(4 * nprocs), frac(3 * nprocs), weights(nprocs);
-  MPI_Allgather(mynew, 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, world);
-  double wmin = 1.0e300;
-  for (int p = 0; p < nprocs; p++) wmin = std::min(wmin, all[4 * p + 3]);
+  const std::vector<VD3::Cell> &cells = c->all_cells();
+  const std::vector<double> &wold = c->weights();
+  const double wtop = *std::max_element(wold.begin(), wold.end());
+  std::vector<double> frac(3 * nprocs), weights(nprocs);
   for (int p = 0; p < nprocs; p++) {
-    for (int k = 0; k < 3; k++) frac[3 * p + k] = all[4 * p + k];
-    weights[p] = all[4 * p + 3] - wmin;    // only differences matter
+    const double *a = all.data() + 8 * p;
+    double dg[3] = {0.0, 0.0, 0.0}, dw = 0.0;
+    const int nface = balance ? balance_shift(cells[p], p, load, dg, dw) : 0;
+    double dr[3];
+    for (int k = 0; k < 3; k++) dr[k] = flow * a[1 + k] + (power ? 0.0 : sigma * dg[k]);
+    // toward the centroid of the cell's atoms: keeps the cells round, as in a centroidal
+    // Voronoi tessellation
+    if (balance && a[7] > 0.0)
+      for (int k = 0; k < 3; k++) dr[k] += compact * a[4 + k];
+    if (box.dimension == 2) dr[2] = 0.0;
+    if (c->slab >= 0) dr[c->slab] = 0.0;
+    for (int k = 0; k < 3; k++) frac[3 * p + k] = (cells[p].g[k] + dr[k] - box.lo[k]) / box.prd[k];
+    double w = wold[p];
+    if (power) {
+      // the face to neighbour j moves by (dw_i - dw_j) / (2 |g_i - g_j|): averaged over the
+      // faces, as every neighbour changes its weight too; a vanished cell takes the largest
+      // weight again so that it reappears
+      if (nface) w += 0.5 * sigma * dw / nface;
+      if (cells[p].empty) w = wtop;
+    }
+    weights[p] = w;
   }
+  const double wmin = *std::min_element(weights.begin(), weights.end());
+  for (double &w : weights) w -= wmin;    // only differences matter
   if (niter > 1 && !power && balance) iterate(frac, weights, niter - 1, 0);
   c->set_generators(frac, weights);
 
   pending = 1;
   nrebalance += 1.0;
-  double dt = platform::walltime() - t0, dtmax;
-  MPI_Allreduce(&dt, &dtmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  cost += dtmax;
+  cost += platform::walltime() - t0;
 }
 
 /* ----------------------------------------------------------------------
    balancing shift dg of my generator from the loads of my Voronoi neighbours and the matching
    power-weight change dw: dg = sum_j s_ij e_ij, s_ij = gain l (L_j - L_i)/(L_j + L_i) capped
    at cap len (len = r_ij, or the cell size for power cells; l = r_c or len), dw = sum_j
-   2 r_ij s_ij; returns the number of faces with a neighbour
+   2 r_ij s_ij; returns the number of faces with a neighbour. Any rank can compute the shift
+   of any generator me from its cell.
 ------------------------------------------------------------------------- */
 
-int FixVD3Balance::balance_shift(const VD3::Cell &cell, const std::vector<double> &load,
+int FixVD3Balance::balance_shift(const VD3::Cell &cell, int me, const std::vector<double> &load,
                                  double *dg, double &dw)
 {
-  const int me = comm->me;
   const double rc = neighbor->cutneighmax;
   // power cells: a face moves by the weight change over twice the generator distance, so a
   // shift limited by that distance stalls bunched generators; the cell size limits it instead
@@ -445,15 +451,15 @@ void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double>
                             int nmove, int unit)
 {
   CommVD3 *c = vd3();
-  const int nprocs = comm->nprocs, me = comm->me, nlocal = atom->nlocal;
+  const int nprocs = comm->nprocs, nlocal = atom->nlocal;
   const VD3::Box &box = c->box();
   double **x = atom->x;
 
   std::vector<double> wat;
   atom_weights(wat, unit);
 
-  std::vector<double> gen(3 * nprocs), load(nprocs), part(nprocs), all(3 * nprocs);
-  VD3::Cell cell;
+  std::vector<double> gen(3 * nprocs), load(nprocs), part(nprocs);
+  std::vector<VD3::Cell> cells;
   for (int it = 0; it < nmove; it++) {
     for (int p = 0; p < nprocs; p++)
       for (int k = 0; k < 3; k++) {
@@ -469,19 +475,19 @@ void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double>
       part[VD3::nearest(box, nprocs, gen.data(), weights.data(), x[i])] += wat[i];
     MPI_Allreduce(part.data(), load.data(), nprocs, MPI_DOUBLE, MPI_SUM, world);
     double lsum = 0.0, lmax = 0.0;
-    for (double l : load) lsum += l, lmax = std::max(lmax, l);
+    for (int p = 0; p < nprocs; p++) lsum += load[p], lmax = std::max(lmax, load[p]);
     if (lsum <= 0.0 || lmax * nprocs <= thresh * lsum) break;
 
-    VD3::compute_cell(box, nprocs, gen.data(), weights.data(), me, cell);
-    double dg[3] = {0.0, 0.0, 0.0}, dw = 0.0;
-    balance_shift(cell, load, dg, dw);
-    if (box.dimension == 2) dg[2] = 0.0;
-    if (c->slab >= 0) dg[c->slab] = 0.0;
-    double mynew[3];
-    for (int k = 0; k < 3; k++)
-      mynew[k] = (gen[3 * me + k] + sigma * dg[k] - box.lo[k]) / box.prd[k];
-    MPI_Allgather(mynew, 3, MPI_DOUBLE, all.data(), 3, MPI_DOUBLE, world);
-    frac = all;
+    // every rank moves every generator: no gather of the new positions
+    VD3::compute_cells(box, nprocs, gen.data(), weights.data(), cells);
+    for (int p = 0; p < nprocs; p++) {
+      double dg[3] = {0.0, 0.0, 0.0}, dw = 0.0;
+      balance_shift(cells[p], p, load, dg, dw);
+      if (box.dimension == 2) dg[2] = 0.0;
+      if (c->slab >= 0) dg[c->slab] = 0.0;
+      for (int k = 0; k < 3; k++)
+        frac[3 * p + k] = (gen[3 * p + k] + sigma * dg[k] - box.lo[k]) / box.prd[k];
+    }
   }
 }
 
@@ -539,9 +545,10 @@ double FixVD3Balance::compute_vector(int i)
     case 7:
       return nlocalmax;
     default: {
-      double t = vd3()->time_cells, tmax;
+      // summed on each rank, max over ranks only here: no collective per rebalance
+      double t = cost + vd3()->time_cells, tmax;
       MPI_Allreduce(&t, &tmax, 1, MPI_DOUBLE, MPI_MAX, world);
-      return cost + tmax;
+      return tmax;
     }
   }
 }

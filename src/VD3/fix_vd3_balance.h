@@ -46,7 +46,7 @@ class FixVD3Balance : public Fix {
   double local_load();
   void rebalance();
   void after_exchange();
-  int balance_shift(const VD3::Cell &, const std::vector<double> &, double *, double &);
+  int balance_shift(const VD3::Cell &, int, const std::vector<double> &, double *, double &);
   void atom_weights(std::vector<double> &, int);
   void iterate(std::vector<double> &, const std::vector<double> &, int, int);
   void statistics();

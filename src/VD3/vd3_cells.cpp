@@ -31,41 +31,79 @@ int VD3::nearest(const Box &b, int ngen, const double *gen, const double *w, con
 
 /* ---------------------------------------------------------------------- */
 
+namespace {
+using namespace LAMMPS_NS::VD3;
+
+// voro++ container of all generators: block grid of about 4 generators per block (voro++ only
+// searches nearby blocks); power weights -> radii shifted so the smallest is 0 (same diagram)
+struct Container {
+  voro::container_poly con;
+  static voro::container_poly make(const Box &b, int ngen)
+  {
+    double vol = 1.0;
+    int nd = 0;
+    for (int k = 0; k < b.dimension; k++) vol *= b.prd[k], nd++;
+    const double h = std::pow(4.0 * vol / ngen, 1.0 / nd);
+    int nb[3] = {1, 1, 1};
+    for (int k = 0; k < b.dimension; k++)
+      nb[k] = std::max(1, std::min(64, static_cast<int>(std::lround(b.prd[k] / h))));
+    return voro::container_poly(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2], nb[0],
+                                nb[1], nb[2], b.images[0], b.images[1], b.images[2], 8);
+  }
+  Container(const Box &b, int ngen, const double *gen, const double *w) : con(make(b, ngen))
+  {
+    const double wmin = w ? *std::min_element(w, w + ngen) : 0.0;
+    for (int k = 0; k < ngen; k++)
+      con.put(k, gen[3 * k], gen[3 * k + 1], gen[3 * k + 2], w ? std::sqrt(w[k] - wmin) : 0.0);
+  }
+};
+
+void fill_cell(const Box &b, const double *gen, voro::voronoicell_neighbor &c, Cell &cell);
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
 void VD3::compute_cell(const Box &b, int ngen, const double *gen, const double *w, int which,
                        Cell &cell)
 {
   cell = Cell();
   for (int k = 0; k < 3; k++) cell.g[k] = gen[3 * which + k];
-
-  // block grid of about 4 generators per block (voro++ only searches nearby blocks)
-  double vol = 1.0;
-  int nd = 0;
-  for (int k = 0; k < b.dimension; k++) vol *= b.prd[k], nd++;
-  const double h = std::pow(4.0 * vol / ngen, 1.0 / nd);
-  int nb[3] = {1, 1, 1};
-  for (int k = 0; k < b.dimension; k++)
-    nb[k] = std::max(1, std::min(64, static_cast<int>(std::lround(b.prd[k] / h))));
-
-  // power weights -> voro++ radii, shifted so the smallest radius is 0 (same diagram)
-  double wmin = 0.0;
-  if (w) wmin = *std::min_element(w, w + ngen);
-
-  voro::container_poly con(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2], nb[0], nb[1],
-                           nb[2], b.images[0], b.images[1], b.images[2], 8);
-  for (int k = 0; k < ngen; k++)
-    con.put(k, gen[3 * k], gen[3 * k + 1], gen[3 * k + 2], w ? std::sqrt(w[k] - wmin) : 0.0);
-
+  Container box(b, ngen, gen, w);
   voro::voronoicell_neighbor c;
-  voro::c_loop_all cl(con);
-  bool found = false;
+  voro::c_loop_all cl(box.con);
   if (cl.start()) do {
       if (cl.pid() == which) {
-        found = con.compute_cell(c, cl);
-        break;
+        if (box.con.compute_cell(c, cl)) fill_cell(b, gen, c, cell);
+        return;
       }
     } while (cl.inc());
-  if (!found) return;    // a power cell can vanish: this rank then owns nothing
+}
 
+/* ----------------------------------------------------------------------
+   all cells from one container: every rank can build every rank's cell itself (the same
+   generators give the same cells everywhere), instead of gathering them
+------------------------------------------------------------------------- */
+
+void VD3::compute_cells(const Box &b, int ngen, const double *gen, const double *w,
+                        std::vector<Cell> &cells)
+{
+  cells.assign(ngen, Cell());
+  for (int i = 0; i < ngen; i++)
+    for (int k = 0; k < 3; k++) cells[i].g[k] = gen[3 * i + k];
+  Container box(b, ngen, gen, w);
+  voro::voronoicell_neighbor c;
+  voro::c_loop_all cl(box.con);
+  if (cl.start()) do {
+      // a power cell can vanish: that rank then owns nothing
+      if (box.con.compute_cell(c, cl)) fill_cell(b, gen, c, cells[cl.pid()]);
+    } while (cl.inc());
+}
+
+/* ---------------------------------------------------------------------- */
+
+namespace {
+void fill_cell(const Box &b, const double *gen, voro::voronoicell_neighbor &c, Cell &cell)
+{
   cell.empty = false;
   cell.volume = c.volume();
   c.vertices(cell.g[0], cell.g[1], cell.g[2], cell.verts);
@@ -127,6 +165,8 @@ void VD3::compute_cell(const Box &b, int ngen, const double *gen, const double *
     cell.faces.push_back(face);
   }
 }
+
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 

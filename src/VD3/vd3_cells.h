@@ -66,6 +66,10 @@ namespace VD3 {
   void compute_cell(const Box &b, int ngen, const double *gen, const double *w, int which,
                     Cell &cell);
 
+  // the cells of all ngen generators (same layout as compute_cell)
+  void compute_cells(const Box &b, int ngen, const double *gen, const double *w,
+                     std::vector<Cell> &cells);
+
   // the piece of a cell that holds its atoms: bounding box (lo xyz, hi xyz) and an image
   // shift (3 integers, always 0 now: atoms are stored unwrapped in their cell); walls on
   // non-periodic sides are pushed outwards by pad
