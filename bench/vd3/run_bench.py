@@ -100,6 +100,9 @@ def one(problem, method, nprocs, nchunk, chunk, dump, tmp):
         rec["migrated_setup"] = rows[0]["f_bal[2]"]
         rec["rebalances"] = res.thermo[-1][-1]["f_bal[5]"]
         rec["rebalance_time"] = res.thermo[-1][-1]["f_bal[6]"]
+        # the setup row of the first run: balancing at setup (initial) and the first cells,
+        # outside the loop time like fix balance's balancing at setup
+        rec["rebalance_setup"] = rows[0]["f_bal[6]"]
     if dump:
         rec["moved_per_100"] = moved(owners(cwd / "owners.dump"))
     return rec
@@ -126,6 +129,7 @@ def main():
             rec2 = one(problem, method, 2, nchunk, chunk, False, tmp)
             rec["loop_2ranks"] = rec2["loop_total"]
             rec["rebalance_time_2ranks"] = rec2.get("rebalance_time")
+            rec["rebalance_setup_2ranks"] = rec2.get("rebalance_setup")
             data["runs"][key] = rec
             print(key, f"imb_final={rec['imbalance'][-1]:.3f}",
                   f"loop8={rec['loop_total']:.2f}s loop2={rec['loop_2ranks']:.2f}s", flush=True)
@@ -177,10 +181,12 @@ def report(data):
              "Why VD3 migrated, before/after and the targets: analysis.md.", ""]
     for problem in PROBLEMS:
         lines += [f"## {problem}", "",
-                  "| method | imbalance mean / final | ghost max (mean over run) | moved per 100 "
+                  "| method | imbalance mean / final | ghost max / mean over ranks (mean over run) "
+                  "| moved per 100 "
                   "steps (mean) | moved per 100 steps from step 600 | VD3 migrated per rebalance "
-                  "(mean) | rebalance time 8 ranks s (% of loop) | loop 8 ranks s | loop 2 ranks s "
-                  "| rebalance % of loop, 2 ranks | VD3 migrated at setup |",
+                  "(mean) | rebalance time 8 ranks s (% of loop; in the run only) | loop 8 ranks s "
+                  "| loop 2 ranks s "
+                  "| rebalance % of loop, 2 ranks (in the run only) | VD3 migrated at setup |",
                   "|---|---|---|---|---|---|---|---|---|---|---|"]
         for method in METHODS:
             key = f"{problem}/{method}"
@@ -190,12 +196,17 @@ def report(data):
             mv = r.get("moved_per_100", [0])
             mig = r.get("migrated_per_rebalance")
             cost, cost2 = r.get("rebalance_time"), r.get("rebalance_time_2ranks")
+            run8 = (f"; {100 * (cost - r['rebalance_setup']) / r['loop_total']:.1f} %"
+                    if cost is not None and r.get("rebalance_setup") is not None else "")
+            run2 = (f" ({100 * (cost2 - r['rebalance_setup_2ranks']) / r['loop_2ranks']:.1f} %)"
+                    if cost2 is not None and r.get("rebalance_setup_2ranks") is not None else "")
             cells = [LABEL[method], f"{np.mean(r['imbalance']):.3f} / {r['imbalance'][-1]:.3f}",
-                     f"{np.mean(r['ghost_max']):.0f}", f"{np.mean(mv):.1f}",
+                     f"{np.mean(r['ghost_max']):.0f} / {np.mean(r['ghost_ave']):.0f}",
+                     f"{np.mean(mv):.1f}",
                      f"{np.mean(mv[STEADY:]):.1f}", f"{np.mean(mig):.1f}" if mig else "-",
-                     f"{cost:.3f} ({100 * cost / r['loop_total']:.1f} %)" if cost is not None else "-",
+                     f"{cost:.3f} ({100 * cost / r['loop_total']:.1f} %{run8})" if cost is not None else "-",
                      f"{r['loop_total']:.2f}", f"{r['loop_2ranks']:.2f}",
-                     f"{100 * cost2 / r['loop_2ranks']:.1f} %" if cost2 is not None else "-",
+                     f"{100 * cost2 / r['loop_2ranks']:.1f} %{run2}" if cost2 is not None else "-",
                      f"{r['migrated_setup']:.0f}" if "migrated_setup" in r else "-"]
             lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
