@@ -346,7 +346,8 @@ def collision_plateau(path):
 
 
 # exact two-shock state: rho* = 2.079, p* = 2.927 (csph_vd3.riemann_exact); measured
-# continuity 2.064 / 2.905, summation 2.080 / 2.926, riemann 1.764 / 2.458
+# continuity 2.072 / 2.917 (2.064 / 2.905 with the former neighbour-volume form), summation
+# 2.080 / 2.926, riemann 1.764 / 2.458
 @pytest.mark.parametrize("density", ["continuity", "summation"])
 def test_symmetric_collision_plateau(run, tmp_path, density):
     from csph_vd3.riemann_exact import State, star_densities, star_state
