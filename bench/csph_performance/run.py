@@ -158,12 +158,18 @@ def main():
         rows, mem_rows, speed = [], [], []
         for dim, n in ((3, 24), (2, 118)):
             for support in (2.4, 4.0):
+                # repeats round-robin over the methods, so that all see the same mix of load
+                runs = {m: [] for m in a.methods}
+                for _ in range(a.repeat):
+                    for meth in a.methods:
+                        try:
+                            runs[meth].append(cost(meth, dim, n, support, a.steps))
+                        except RunError as err:
+                            print(f"[perf] FAILED {err}", flush=True)
                 for meth in a.methods:
-                    try:
-                        r = best([cost(meth, dim, n, support, a.steps) for _ in range(a.repeat)])
-                    except RunError as err:
-                        print(f"[perf] FAILED {err}", flush=True)
+                    if not runs[meth]:
                         continue
+                    r = best(runs[meth])
                     rows.append(r)
                     print(f"[perf] {dim}-D support {support} {meth:24s} {r['us_per_particle_step']:.3f} "
                           f"us/particle-step  {r['pairs_per_s']:.3g} pairs/s", flush=True)
@@ -222,7 +228,8 @@ def main():
         {"cost": rows, "memory": mem_rows, "speedup": speed, "tube": tube}, indent=1))
     md = ["# CSPH performance against LAMMPS SPH", "",
           "Regenerate: `build/venv/bin/python bench/csph_performance/run.py` (serial unless noted; "
-          "2 cores shared with other jobs: each point is the fastest of `--repeat` runs, the spread "
+          "2 cores shared with other jobs: each point is the fastest of `--repeat` runs, taken "
+          "round-robin over the methods, the spread "
           "of all of them is given, and the load average at the time of each fastest run).", "",
           "## Cost per particle-step (periodic gas at rest, fixed dt, LAMMPS loop time)", "",
           "Like for like: same particles, same support (CSPH h = support/2, kernel support 2h), "
