@@ -186,6 +186,9 @@ void PairCSPH::init_style()
   auto hubs = modify->get_fix_by_style("^csph$");
   if (hubs.empty()) error->all(FLERR, "Pair style csph requires fix csph");
   hub = dynamic_cast<FixCSPH *>(hubs[0]);
+  // wall forces are not pairwise: f.r over the atoms would depend on the origin and on which
+  // periodic image took them, so with walls the virial is always tallied per interaction
+  if (!walls.empty()) no_virial_fdotr_compute = 1;
   hub->require_gas(solver == EXACT ? "pair_style csph solver exact" : "");
   if (eta > 0.0 && hub->summation())
     error->all(FLERR, "Pair csph h adaptive requires fix csph density continuity");
@@ -228,7 +231,8 @@ void PairCSPH::grow_grad()
 
 PairCSPH::Loop PairCSPH::select_loop(bool energy) const
 {
-#define CSPH_F(R, S, K, D)                                                           \
+#define CSPH_F(R, S, K, D) (virial ? CSPH_V(R, S, K, D | F_VIRIAL) : CSPH_V(R, S, K, D))
+#define CSPH_V(R, S, K, D)                                                           \
   (eta > 0.0 ? (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | F_HVAR | D>              \
                        : &PairCSPH::eval<R, S, K, F_HVAR | D>)                        \
              : (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | D> : &PairCSPH::eval<R, S, K, D>))
@@ -247,6 +251,7 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
                              : CSPH_K(R, EXACT))
   const bool dri = hub->density_riemann();
   const bool summ = hub->summation() && order == 1;
+  const bool virial = vflag_either != 0;    // f.r (vflag_fdotr) needs no per-pair work
   const int recon = (order == 1) ? FIRST : limiter;
   if (recon == FIRST) return CSPH_S(FIRST);
   if (recon == MINMOD) return CSPH_S(MINMOD);
@@ -256,6 +261,7 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
 #undef CSPH_E
 #undef CSPH_D
 #undef CSPH_F
+#undef CSPH_V
 }
 
 void PairCSPH::compute(int eflag, int vflag)
@@ -741,6 +747,8 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       const double mj = qj[PM];
       const double w = 2.0 * G * rhoinvi * qj[PRINV];
       const double fp = w * mi * mj * ps;
+      // f_i = (x_i - x_j) fp/r
+      if constexpr ((FLAGS & F_VIRIAL) != 0) ev_tally(i, j, nlocal, newton, 0.0, 0.0, fp * rinv, -dx, -dy, -dz);
       fxi -= fp * ex;
       fyi -= fp * ey;
       if (D3) fzi -= fp * ez;
@@ -802,6 +810,23 @@ PairCSPH::WallLoop PairCSPH::select_wall_loop(bool energy) const
 #undef CSPH_WE
 }
 
+/* ----------------------------------------------------------------------
+   virial of a mirror interaction: the pair (a, image of b) of the mirrored system, half of
+   it to the real side (its mirror pair (b, image of a) is the other half); f_a = -d fp/r
+   with d = x_b' - x_a
+------------------------------------------------------------------------- */
+
+void PairCSPH::wall_virial(int a, double fr, double dx, double dy, double dz)
+{
+  const double s = 0.5 * fr;
+  const double v[6] = {s * dx * dx, s * dy * dy, s * dz * dz,
+                       s * dx * dy, s * dx * dz, s * dy * dz};
+  if (vflag_global)
+    for (int k = 0; k < 6; k++) virial[k] += v[k];
+  if (vflag_atom && (force->newton_pair || a < atom->nlocal))
+    for (int k = 0; k < 6; k++) vatom[a][k] += v[k];
+}
+
 template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
 {
   double **x = atom->x;
@@ -854,6 +879,7 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
     f[a][0] -= fp * ex;
     f[a][1] -= fp * ey;
     f[a][2] -= fp * ez;
+    if (vflag_either) wall_virial(a, fp / r, dx, dy, dz);
     // density rate as in eval(): one type: kernel-sum derivative, two: neighbour's volume
     const double za = rho[a] * c[a], zb = rho[b] * c[b];
     const bool one = !dri && !hvar && ta == tb;

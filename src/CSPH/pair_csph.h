@@ -103,14 +103,16 @@ class PairCSPH : public Pair {
   };
   std::vector<Wall> walls;
   template <int SOLVER, int KERNEL, int FLAGS> void wall_terms();
+  void wall_virial(int a, double fr, double dx, double dy, double dz);
   using WallLoop = void (PairCSPH::*)();
   WallLoop select_wall_loop(bool energy) const;
   void grow_grad();
   // FLAGS: bit 0 = energy equation, bit 1 = per-particle smoothing length,
   // bit 2 = density rate with the Riemann u* (fix csph density riemann) instead of the pair mean,
   // bit 3 = 2-D (z is zero for every atom of a 2-D run: no z terms),
-  // bit 4 = order 1 with the step's pairs stored (summation density)
-  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8, F_PAIRS = 16 };
+  // bit 4 = order 1 with the step's pairs stored (summation density),
+  // bit 5 = per-pair virial tally (newton off, pair_modify nofdotr, walls, per-atom stress)
+  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8, F_PAIRS = 16, F_VIRIAL = 32 };
   template <int RECON, int SOLVER, int KERNEL, int FLAGS> void eval();
   template <int KERNEL> void density_sum();
   template <int KERNEL, int FLAGS> void gradients();

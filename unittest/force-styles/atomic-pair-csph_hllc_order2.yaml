@@ -1,7 +1,7 @@
 ---
 lammps_version: 4 Feb 2025
 tags: csph
-date_generated: Tue Dec 15 00:38:55 2026
+date_generated: Tue Dec 15 02:05:40 2026
 epsilon: 5e-11
 skip_tests: single
 prerequisites: ! |
@@ -14,16 +14,14 @@ pre_commands: ! |
   # 216 particles of two gases; fix csph (hub: per-atom state and integrator) and fix csph/eos
   # are defined there, and in post_commands only after the harness clear and read_restart
   # (the state then comes from the restart file).
-  # pair_modify nofdotr: pair csph has only the f.r virial (no per-pair tally), so its virial
-  # is zero with newton off or nofdotr, and the harness compares newton on with both: every
-  # variant runs without f.r and the stress entries are 0, i.e. the stress is not tested here.
+  # Stress: newton on uses f.r, newton off and the harness's nofdotr variant the per-pair
+  # virial tally of pair csph; both give the same init_stress and run_stress.
   # The harness run adds fix 1 all nve to fix csph, so atoms move twice per step (LAMMPS warns):
   # run_forces are the forces of that reproducible state, not of a CSPH trajectory.
   # skip single: pair csph has no single(), a pair force needs the Riemann states of both.
   # Energies are 0: pair csph tallies no energy (compute csph/totals has the totals).
 post_commands: ! |
   if "$(!is_defined(fix,hub))" then "fix hub all csph ${hub_args}" "fix eos1 all csph/eos 1 ${eos1}" "fix eos2 all csph/eos 2 ${eos2}"
-  pair_modify nofdotr
 input_file: in.csph
 pair_style: csph kernel wendland/c4 solver hllc order 2 limiter vanleer h adaptive
   1.3
@@ -35,7 +33,7 @@ natoms: 216
 init_vdwl: 0
 init_coul: 0
 init_stress: ! |2-
-   0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00
+   1.0538460022302542e+02  1.0623067952683569e+02  1.0552742322159347e+02 -5.2700245790663340e-02 -2.3786904616391166e-01 -2.4274938474208707e-01
 init_forces: ! |2
     1  2.3007204815577481e-01  1.8679377332241465e-01 -2.4534155857384859e-03
     2  1.1414528398982655e-01  2.5639626390235942e-01 -1.0192059432427447e-01
@@ -256,7 +254,7 @@ init_forces: ! |2
 run_vdwl: 0
 run_coul: 0
 run_stress: ! |2-
-   0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00
+   1.0470206892274690e+02  1.0567858142304704e+02  1.0460166187263722e+02  9.4155677550402786e-02  1.4121717074483014e-01  9.4672750756781984e-02
 run_forces: ! |2
     1 -8.9661387763725731e-02 -7.1532782893457048e-02  1.4007187273397914e-01
     2  1.1741700620394180e-01 -9.3725609400823709e-02  4.3818539597568151e-02

@@ -1,7 +1,7 @@
 ---
 lammps_version: 4 Feb 2025
 tags: csph
-date_generated: Tue Dec 15 01:15:25 2026
+date_generated: Tue Dec 15 02:05:40 2026
 epsilon: 5e-12
 skip_tests: single
 prerequisites: ! |
@@ -14,9 +14,8 @@ pre_commands: ! |
   # 216 particles of two gases; fix csph (hub: per-atom state and integrator) and fix csph/eos
   # are defined there, and in post_commands only after the harness clear and read_restart
   # (the state then comes from the restart file).
-  # pair_modify nofdotr: pair csph has only the f.r virial (no per-pair tally), so its virial
-  # is zero with newton off or nofdotr, and the harness compares newton on with both: every
-  # variant runs without f.r and the stress entries are 0, i.e. the stress is not tested here.
+  # Stress: newton on uses f.r, newton off and the harness's nofdotr variant the per-pair
+  # virial tally of pair csph; both give the same init_stress and run_stress.
   # The harness run adds fix 1 all nve to fix csph, so atoms move twice per step (LAMMPS warns):
   # run_forces are the forces of that reproducible state, not of a CSPH trajectory.
   # skip single: pair csph has no single(), a pair force needs the Riemann states of both.
@@ -26,7 +25,6 @@ pre_commands: ! |
   variable origin index '0.5 0.0 0.0'
 post_commands: ! |
   if "$(!is_defined(fix,hub))" then "fix hub all csph ${hub_args}" "fix eos1 all csph/eos 1 ${eos1}" "fix eos2 all csph/eos 2 ${eos2}"
-  pair_modify nofdotr
   fix refl all wall/reflect xlo EDGE xhi EDGE
 input_file: in.csph
 pair_style: csph solver hllc order 1 wall xlo 0.0 wall xhi 6.0
@@ -37,7 +35,7 @@ natoms: 216
 init_vdwl: 0
 init_coul: 0
 init_stress: ! |2-
-   0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00
+   1.1092342060932363e+02  1.1079760580471677e+02  1.1104417365999008e+02  2.9441111621313326e-02 -4.5726872775464733e-01  5.2157175121137954e-02
 init_forces: ! |2
     1 -2.4935242475992270e-01  9.8834610593621211e-02  8.1041716828505347e-02
     2  1.9230035199016382e-01 -1.0533023820814003e-02  2.8271084009259456e-02
@@ -258,7 +256,7 @@ init_forces: ! |2
 run_vdwl: 0
 run_coul: 0
 run_stress: ! |2-
-   0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00
+   1.1049976942087395e+02  1.1049832346583243e+02  1.1085403541445061e+02 -2.0092353907993098e-02 -4.6822299301546816e-01 -2.2160585600852267e-02
 run_forces: ! |2
     1 -3.8847553196784970e-02  2.1022596130668255e-02  5.3905762783558547e-02
     2  6.0836671340743942e-02 -1.3693017988966411e-02  1.7114228668084180e-02

@@ -1,8 +1,8 @@
 ---
 lammps_version: 4 Feb 2025
 tags: csph
-date_generated: Tue Dec 15 00:38:47 2026
-epsilon: 2e-11
+date_generated: Tue Dec 15 02:05:59 2026
+epsilon: 5e-10
 skip_tests: single
 prerequisites: ! |
   atom full
@@ -14,9 +14,10 @@ pre_commands: ! |
   # 216 particles of two gases; fix csph (hub: per-atom state and integrator) and fix csph/eos
   # are defined there, and in post_commands only after the harness clear and read_restart
   # (the state then comes from the restart file).
-  # pair_modify nofdotr: pair csph has only the f.r virial (no per-pair tally), so its virial
-  # is zero with newton off or nofdotr, and the harness compares newton on with both: every
-  # variant runs without f.r and the stress entries are 0, i.e. the stress is not tested here.
+  # Stress: newton on uses f.r, newton off and the harness's nofdotr variant the per-pair
+  # virial tally of pair csph; both give the same init_stress and run_stress.
+  # epsilon 5e-10: the stress xz here is 5e-4 against a diagonal of 116, so the round-off of
+  # summing the virial in another order (f.r vs per pair, 1e-13 absolute) is 3e-10 of xz.
   # The harness run adds fix 1 all nve to fix csph, so atoms move twice per step (LAMMPS warns):
   # run_forces are the forces of that reproducible state, not of a CSPH trajectory.
   # skip single: pair csph has no single(), a pair force needs the Riemann states of both.
@@ -25,7 +26,6 @@ pre_commands: ! |
   variable eos1 index 'ideal/gas 1.4 s 1.2'
 post_commands: ! |
   if "$(!is_defined(fix,hub))" then "fix hub all csph ${hub_args}" "fix eos1 all csph/eos 1 ${eos1}" "fix eos2 all csph/eos 2 ${eos2}"
-  pair_modify nofdotr
 input_file: in.csph
 pair_style: csph kernel cubic solver impedance order 2 limiter minmod
 pair_coeff: ! |
@@ -35,7 +35,7 @@ natoms: 216
 init_vdwl: 0
 init_coul: 0
 init_stress: ! |2-
-   0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00
+   1.1556611866608939e+02  1.1564307415617789e+02  1.1478399504586200e+02  8.3457385920551616e-02 -5.2389591096260778e-04 -1.9549433757493831e-01
 init_forces: ! |2
     1  6.2536270536892369e-02  2.3854699516211503e-01  2.0413476310538536e-01
     2  1.6638365554559106e-01  2.5768205613077999e-01  3.8464997568351450e-02
@@ -256,7 +256,7 @@ init_forces: ! |2
 run_vdwl: 0
 run_coul: 0
 run_stress: ! |2-
-   0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00  0.0000000000000000e+00
+   1.2423626133390466e+02  1.2409967540424027e+02  1.2434634790419751e+02 -2.3294852079436554e-01 -5.9666171587153018e-02 -7.7673507758342114e-02
 run_forces: ! |2
     1 -4.7525643655796257e-02 -2.3214610523512813e-02  1.2593030449649101e-02
     2 -3.4405288076822249e-03 -1.3372175269550687e-02 -7.4653156244208319e-02
