@@ -8,6 +8,8 @@ The relative differences (max |a - b| / max |a| per quantity) are printed (pytes
 import numpy as np
 import pytest
 
+from csph_decks import SMOOTH_STATE
+
 N = 20
 TOL = 1e-13
 
@@ -32,14 +34,7 @@ STATE = """
 lattice sq $(1.0/v_dx^2) origin 0.5 0.5 0.0
 create_atoms 1 box
 displace_atoms all random 0.01 0.01 0.0 4871 units box
-variable rho atom 1.0+0.2*sin(2*PI*x/v_L)*cos(2*PI*y/v_L)
-variable e atom 2.5+0.4*cos(2*PI*x/v_L)
-variable vx atom 0.3*sin(2*PI*y/v_L)
-variable vy atom 0.2*cos(2*PI*x/v_L)*sin(4*PI*y/v_L)
-set type 1 d_csph_rho v_rho
-set type 1 d_csph_e v_e
-velocity all set v_vx v_vy 0.0
-"""
+""" + SMOOTH_STATE
 
 PAIR = """
 pair_style csph {pair}

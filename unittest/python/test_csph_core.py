@@ -6,6 +6,8 @@ import math
 import numpy as np
 import pytest
 
+from csph_decks import SMOOTH_STATE
+
 from csph_vd3.riemann_exact import State, sample
 
 GAMMA = 1.4
@@ -34,14 +36,7 @@ create_box 1 box
 create_atoms 1 box
 mass 1 {m}
 fix hub all csph {hub}
-variable rho atom 1.0+0.2*sin(2*PI*x/v_L)*cos(2*PI*y/v_L)
-variable e atom 2.5+0.4*cos(2*PI*x/v_L)
-variable vx atom 0.3*sin(2*PI*y/v_L)
-variable vy atom 0.2*cos(2*PI*x/v_L)*sin(4*PI*y/v_L)
-set type 1 d_csph_rho v_rho
-set type 1 d_csph_e v_e
-velocity all set v_vx v_vy 0.0
-fix eos all csph/eos 1 {eos}
+{SMOOTH_STATE}fix eos all csph/eos 1 {eos}
 pair_style csph {pair}
 pair_coeff * * $({h}*v_dx)
 neighbor $(0.3*v_dx) bin

@@ -5,6 +5,8 @@ always tallied per interaction (f.r of wall forces depends on the origin)."""
 import numpy as np
 import pytest
 
+from csph_decks import SMOOTH_STATE
+
 TOL = 1e-12
 
 
@@ -27,14 +29,7 @@ displace_atoms all random 0.01 0.01 0.0 4871 units box
 mass 1 $(v_dx^2)
 fix hub all csph
 fix eos all csph/eos 1 ideal/gas 1.4
-variable rho atom 1.0+0.2*sin(2*PI*x/v_L)*cos(2*PI*y/v_L)
-variable e atom 2.5+0.4*cos(2*PI*x/v_L)
-variable vx atom 0.3*sin(2*PI*y/v_L)
-variable vy atom 0.2*cos(2*PI*x/v_L)*sin(4*PI*y/v_L)
-set type 1 d_csph_rho v_rho
-set type 1 d_csph_e v_e
-velocity all set v_vx v_vy 0.0
-pair_style csph {pair}{wall}
+{SMOOTH_STATE}pair_style csph {pair}{wall}
 pair_coeff * * $(1.6*v_dx)
 {extra}
 neighbor $(0.3*v_dx) bin
