@@ -101,6 +101,8 @@ LAMMPS_SRC="$LAMMPS_SRC"
 LAMMPS_BUILD="$LAMMPS_BUILD"
 PATHS
 log "building plugins"
+# paths below the checkout hashed relative to it: a fresh clone elsewhere (CI) hits the cache
+export CCACHE_BASEDIR="$ROOT"
 cmake -S "$ROOT" -B "$ROOT/build/cmake" -G Ninja -D LAMMPS_SOURCE_DIR="$LAMMPS_SRC/src" \
   -D LAMMPS_BUILD_DIR="$LAMMPS_BUILD" -D CMAKE_BUILD_TYPE=Release \
   -D CMAKE_CXX_COMPILER_LAUNCHER=ccache >"$ROOT/build/cmake-plugins.log" 2>&1 \

@@ -79,9 +79,8 @@ std::vector<std::string> FixCSPHEOS::read_entry(const std::string &file, const s
   if (comm->me == 0) {
     std::string path = utils::get_potential_file_path(file);
     if (path.empty()) {
-      // fall back to this source tree's potentials/ folder
-      std::string here = __FILE__;
-      std::string alt = here.substr(0, here.rfind("/src/")) + "/potentials/" + file;
+      // fall back to the package's potentials/ folder (set by CMakeLists.txt)
+      const std::string alt = std::string(CSPH_POTENTIALS_DIR) + "/" + file;
       if (platform::file_is_readable(alt)) path = alt;
     }
     if (path.empty()) {
