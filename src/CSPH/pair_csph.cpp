@@ -724,9 +724,17 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
         }
       }
 
+      // density rate (below): pairs of one type (fixed h) take the pair mean normal velocity
+      // with the neighbour's mass, G m_j (u_i - u_j), the time derivative of the kernel sum
+      // sum_j m_j W_ij (shocks compress to the Rankine-Hugoniot density; a free surface keeps its
+      // initial density, unlike the kernel sum). Pairs of two types (materials), and all pairs
+      // with h adaptive: the neighbour's volume m_j/rho_j and the impedance-weighted mean
+      // velocity (u* without its pressure term (P_i - P_j)/(Z_i + Z_j), a pressure Laplacian that
+      // decompresses shocked matter), so a light material does not see the mass of a dense one
+      // and the dense side keeps its own velocity at the interface. density riemann: u* with the
+      // neighbour's volume.
+      const bool one_type = (FLAGS & (F_DRIEMANN | F_HVAR)) == 0 && itype == jtype;
       double ps, us, uc;
-      // uc: the impedance-weighted mean normal velocity, u* without its pressure term
-      // (P_i - P_j)/(Z_i + Z_j), a pressure Laplacian that decompresses shocked matter
       if constexpr (SOLVER == ACOUSTIC && RECON == FIRST) {
         // the acoustic solution has the impedances of the volume rate: one division for both
         const double zi = rhoi * ci, zj = rhoj * cj;
@@ -738,10 +746,16 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       } else {
         Riemann<SOLVER>::solve(L, R, s_type[itype], s_type[jtype], gas[itype], gas[jtype], ps,
                                us);
-        const double zi = rhoi * ci, zj = rhoj * cj;
-        uc = (zi * ui + zj * uj) / (zi + zj + DBL_MIN);
+        if constexpr ((FLAGS & F_DRIEMANN) == 0) {
+          if (!one_type) {
+            const double zi = rhoi * ci, zj = rhoj * cj;
+            uc = (zi * ui + zj * uj) / (zi + zj + DBL_MIN);
+          }
+        }
       }
       if constexpr ((FLAGS & F_DRIEMANN) != 0) uc = us;
+      if (one_type) uc = 0.5 * (ui + uj);
+      const double ri = one_type ? rhoj : rhoi, rj = one_type ? rhoi : rhoj;
       if (ps < pf) ps = pf;
 
       const double mj = qj[PM];
@@ -752,21 +766,6 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       fxi -= fp * ex;
       fyi -= fp * ey;
       if (D3) fzi -= fp * ez;
-      // density rate. Pairs of one type (fixed h): the pair mean normal velocity with the
-      // neighbour's mass, G m_j (u_i - u_j), the time derivative of the kernel sum
-      // sum_j m_j W_ij (shocks compress to the Rankine-Hugoniot density; a free surface keeps its
-      // initial density, unlike the kernel sum). Pairs of two types (materials), and all pairs
-      // with h adaptive: the neighbour's volume m_j/rho_j and the impedance-weighted mean
-      // velocity uc, so a light material does not see the mass of a dense one and the dense side
-      // keeps its own velocity at the interface. density riemann: u* with the neighbour's volume.
-      double ri = rhoi, rj = rhoj;
-      if constexpr ((FLAGS & (F_DRIEMANN | F_HVAR)) == 0) {
-        if (itype == jtype) {
-          ri = rhoj;
-          rj = rhoi;
-          uc = 0.5 * (ui + uj);
-        }
-      }
       drhoi += w * rhoi * ri * mj * (ui - uc);
       if (FLAGS & F_ENERGY) dei -= w * mj * ps * us;
       if (newton || j < nlocal) {
