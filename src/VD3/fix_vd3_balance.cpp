@@ -28,7 +28,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), measure(COUNT), power(0), scale_distance(0), niter(1), ninitial(0),
+    Fix(lmp, narg, arg), measure(COUNT), power(0), scale_distance(0), face_area(0), niter(1), ninitial(0), nlloyd(0),
     initial_done(0), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.0), compact(0.0), cap(0.25), gain(0.25), ivar(-1),
     imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0),
     work_last(0.0), wall_last(0.0), pending(0), cellfp(nullptr)
@@ -60,6 +60,10 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
       ninitial = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (ninitial < 0)
         error->all(FLERR, iarg + 1, "fix vd3/balance initial must be >= 0, not {}", ninitial);
+    } else if (strcmp(arg[iarg], "lloyd") == 0) {
+      nlloyd = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (nlloyd < 0)
+        error->all(FLERR, iarg + 1, "fix vd3/balance lloyd must be >= 0, not {}", nlloyd);
     } else if (strcmp(arg[iarg], "load") == 0) {
       if (strcmp(arg[iarg + 1], "count") == 0) measure = COUNT;
       else if (strcmp(arg[iarg + 1], "pairs") == 0) measure = PAIRS;
@@ -80,6 +84,10 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
       if (strcmp(arg[iarg + 1], "cutoff") == 0) scale_distance = 0;
       else if (strcmp(arg[iarg + 1], "distance") == 0) scale_distance = 1;
       else error->all(FLERR, iarg + 1, "fix vd3/balance scale must be cutoff or distance");
+    } else if (strcmp(arg[iarg], "faces") == 0) {
+      if (strcmp(arg[iarg + 1], "equal") == 0) face_area = 0;
+      else if (strcmp(arg[iarg + 1], "area") == 0) face_area = 1;
+      else error->all(FLERR, iarg + 1, "fix vd3/balance faces must be equal or area");
     } else if (strcmp(arg[iarg], "power") == 0) {
       power = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (strcmp(arg[iarg], "iterations") == 0) {
@@ -180,6 +188,12 @@ void FixVD3Balance::setup_pre_exchange()
   CommVD3 *c = vd3();
   std::vector<double> frac = c->generators_frac();
   iterate(frac, c->weights(), ninitial, 1);
+  if (nlloyd > 0) {
+    // Lloyd steps from the balanced start make compact cells (fewer ghosts); for matter of
+    // even density they keep the counts near equal, and the balancing moves correct the rest
+    lloyd(frac, c->weights(), nlloyd);
+    iterate(frac, c->weights(), ninitial, 1);
+  }
   c->set_generators(frac, c->weights());
   nrebalance += 1.0;
   cost += platform::walltime() - t0;
@@ -400,6 +414,17 @@ int FixVD3Balance::balance_shift(const VD3::Cell &cell, int me, const std::vecto
     const VD3::Box &box = vd3()->box();
     size = box.dimension == 2 ? std::sqrt(cell.volume / box.prd[2]) : std::cbrt(cell.volume);
   }
+  // faces area: a face pulls in proportion to its area over the mean of the cell's faces to
+  // other cells, so a face that shrinks to nothing (four cells meeting near one vertex) fades
+  // out instead of pulling with full strength until it vanishes
+  double amean = 1.0;
+  if (face_area) {
+    double asum = 0.0;
+    int n = 0;
+    for (const auto &f : cell.faces)
+      if (f.nbr >= 0 && f.nbr != me) asum += f.area, n++;
+    amean = n ? asum / n : 1.0;
+  }
   int nface = 0;
   for (const auto &f : cell.faces) {
     if (f.nbr < 0 || f.nbr == me) continue;
@@ -414,6 +439,7 @@ int FixVD3Balance::balance_shift(const VD3::Cell &cell, int me, const std::vecto
     const double rel = lsum2 > 0.0 ? (load[f.nbr] - load[me]) / lsum2 : 0.0;
     const double len = power ? size : r;
     double step = gain * rel * (scale_distance ? len : rc);
+    if (face_area && amean > 0.0) step *= f.area / amean;
     step = std::max(-cap * len, std::min(cap * len, step));
     for (int k = 0; k < 3; k++) dg[k] += step * e[k] / r;
     dw += 2.0 * r * step;
@@ -461,15 +487,7 @@ void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double>
   std::vector<double> gen(3 * nprocs), load(nprocs), part(nprocs);
   std::vector<VD3::Cell> cells;
   for (int it = 0; it < nmove; it++) {
-    for (int p = 0; p < nprocs; p++)
-      for (int k = 0; k < 3; k++) {
-        double f = frac[3 * p + k];
-        if (box.periodic[k]) f -= std::floor(f);
-        else f = std::min(std::max(f, 1.0e-9), 1.0 - 1.0e-9);
-        if ((k == 2 && box.dimension == 2) || k == c->slab) f = 0.5;
-        frac[3 * p + k] = f;
-        gen[3 * p + k] = box.lo[k] + f * box.prd[k];
-      }
+    wrap(frac, gen);
     std::fill(part.begin(), part.end(), 0.0);
     for (int i = 0; i < nlocal; i++)
       part[VD3::nearest(box, nprocs, gen.data(), weights.data(), x[i])] += wat[i];
@@ -489,6 +507,71 @@ void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double>
         frac[3 * p + k] = (gen[3 * p + k] + sigma * dg[k] - box.lo[k]) / box.prd[k];
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   trial generators into the box (periodic: wrapped, else clamped; mid-plane in 2-d and for
+   slabs): fractions and positions
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::wrap(std::vector<double> &frac, std::vector<double> &gen)
+{
+  CommVD3 *c = vd3();
+  const VD3::Box &box = c->box();
+  for (int p = 0; p < comm->nprocs; p++)
+    for (int k = 0; k < 3; k++) {
+      double f = frac[3 * p + k];
+      if (box.periodic[k]) f -= std::floor(f);
+      else f = std::min(std::max(f, 1.0e-9), 1.0 - 1.0e-9);
+      if ((k == 2 && box.dimension == 2) || k == c->slab) f = 0.5;
+      frac[3 * p + k] = f;
+      gen[3 * p + k] = box.lo[k] + f * box.prd[k];
+    }
+}
+
+/* ----------------------------------------------------------------------
+   up to nstep Lloyd steps, atoms staying where they are: every generator goes to the centroid
+   of the atoms it would own (nearest image; a generator owning none stays); one allreduce
+   each; stops when no generator moves by more than 1 % of the neighbor cutoff
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::lloyd(std::vector<double> &frac, const std::vector<double> &weights,
+                          int nstep)
+{
+  CommVD3 *c = vd3();
+  const int nprocs = comm->nprocs, nlocal = atom->nlocal;
+  const VD3::Box &box = c->box();
+  const int *mask = atom->mask;
+  double **x = atom->x;
+  std::vector<double> gen(3 * nprocs), part(4 * nprocs), sum(4 * nprocs);
+  const double tol = 0.01 * neighbor->cutneighmax;
+  for (int it = 0; it < nstep; it++) {
+    wrap(frac, gen);
+    std::fill(part.begin(), part.end(), 0.0);
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const int p = VD3::nearest(box, nprocs, gen.data(), weights.data(), x[i]);
+      double d[3] = {x[i][0] - gen[3 * p], x[i][1] - gen[3 * p + 1], x[i][2] - gen[3 * p + 2]};
+      VD3::minimg(box, d);
+      part[4 * p] += 1.0;
+      for (int k = 0; k < 3; k++) part[4 * p + 1 + k] += d[k];
+    }
+    MPI_Allreduce(part.data(), sum.data(), 4 * nprocs, MPI_DOUBLE, MPI_SUM, world);
+    double most = 0.0;
+    for (int p = 0; p < nprocs; p++) {
+      if (sum[4 * p] <= 0.0) continue;
+      double d2 = 0.0;
+      for (int k = 0; k < 3; k++) {
+        const double d = sum[4 * p + 1 + k] / sum[4 * p];
+        if (!((k == 2 && box.dimension == 2) || k == c->slab)) d2 += d * d;
+        frac[3 * p + k] = (gen[3 * p + k] + d - box.lo[k]) / box.prd[k];
+      }
+      most = std::max(most, d2);
+    }
+    // converged (every rank sees the same sums): no further collectives
+    if (most < tol * tol) break;
+  }
+  wrap(frac, gen);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -36,7 +36,7 @@ class FixVD3Balance : public Fix {
 
  private:
   enum { COUNT, PAIRS, TIME, VARIABLE };
-  int nevery, measure, power, scale_distance, niter, ninitial, initial_done;
+  int nevery, measure, power, scale_distance, face_area, niter, ninitial, nlloyd, initial_done;
   double local_load_last;
   double sigma, flow, thresh, compact, cap, gain;
   std::string varname, cellfile;
@@ -49,6 +49,8 @@ class FixVD3Balance : public Fix {
   int balance_shift(const VD3::Cell &, int, const std::vector<double> &, double *, double &);
   void atom_weights(std::vector<double> &, int);
   void iterate(std::vector<double> &, const std::vector<double> &, int, int);
+  void lloyd(std::vector<double> &, const std::vector<double> &, int);
+  void wrap(std::vector<double> &, std::vector<double> &);
   void statistics();
   void write_cells();
 
