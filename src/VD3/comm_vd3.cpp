@@ -33,7 +33,7 @@ static constexpr double SMALL = 1.0e-9;
 /* ---------------------------------------------------------------------- */
 
 CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
-    CommTiled(lmp, oldcomm), images(1), slab(-1), time_cells(0.0), nmigrated(0), nlinks(0), cutlinks(-1.0),
+    CommTiled(lmp, oldcomm), images(1), chamfer(1), slab(-1), time_cells(0.0), nmigrated(0), nlinks(0), cutlinks(-1.0),
     nswap_vd3(0)
 {
   natoms_seen = -1;
@@ -190,15 +190,16 @@ void CommVD3::rebuild()
     allpieces.insert(allpieces.end(), piece.begin(), piece.end());
 
     // cell planes and vertices, for the ghost zones: g, nplanes, nverts, planes, verts
+    // (the planes of the faces toward other cells, then the chamfers at their edges)
     cellstart[i] = allcells.size();
     allcells.insert(allcells.end(), hcell.g, hcell.g + 3);
-    int nplane = 0;
+    std::vector<double> planes;
     for (const auto &f : hcell.faces)
-      if (f.nbr >= 0) nplane++;
-    allcells.push_back(nplane);
+      if (f.nbr >= 0) planes.insert(planes.end(), {f.n[0], f.n[1], f.n[2], f.d});
+    if (chamfer) edge_planes(hcell, planes);
+    allcells.push_back(planes.size() / 4);
     allcells.push_back(hcell.verts.size() / 3);
-    for (const auto &f : hcell.faces)
-      if (f.nbr >= 0) allcells.insert(allcells.end(), {f.n[0], f.n[1], f.n[2], f.d});
+    allcells.insert(allcells.end(), planes.begin(), planes.end());
     allcells.insert(allcells.end(), hcell.verts.begin(), hcell.verts.end());
   }
 
@@ -277,6 +278,53 @@ int CommVD3::coord2proc(double *x, int &igx, int &igy, int &igz)
 {
   igx = igy = igz = 0;
   return owner(x);
+}
+
+/* ----------------------------------------------------------------------
+   chamfers of the ghost zone: the zone is the cell grown by the cutoff along every face
+   normal, which overshoots at an edge between two faces (a square corner for a 2-d right
+   angle, a long spike for a sharp one). Every point within r of the cell also lies within r
+   of the plane through the edge whose normal is the normalised sum of the two face normals
+   (that normal lies in the normal cone of the edge), so these planes cut the corners off the
+   zone and never a needed ghost. Only edges between faces toward other cells: walls bound
+   the zone by the cell's box.
+------------------------------------------------------------------------- */
+
+void CommVD3::edge_planes(const VD3::Cell &cell, std::vector<double> &planes)
+{
+  const std::vector<int> &fv = cell.facevert;
+  const long nv = cell.verts.size() / 3;
+  std::vector<std::pair<long, int>> edges;    // (v_lo * nv + v_hi, face)
+  int pos = 0;
+  for (std::size_t f = 0; f < cell.faces.size(); f++) {
+    const int n = fv[pos];
+    if (cell.faces[f].nbr >= 0)
+      for (int k = 0; k < n; k++) {
+        const long a = fv[pos + 1 + k], b = fv[pos + 1 + (k + 1) % n];
+        edges.emplace_back(std::min(a, b) * nv + std::max(a, b), (int) f);
+      }
+    pos += n + 1;
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t e = 0; e + 1 < edges.size(); e++) {
+    if (edges[e].first != edges[e + 1].first) continue;
+    const VD3::Face &f1 = cell.faces[edges[e].second], &f2 = cell.faces[edges[e + 1].second];
+    double n[3], len = 0.0, dot = 0.0;
+    for (int k = 0; k < 3; k++) {
+      n[k] = f1.n[k] + f2.n[k];
+      len += n[k] * n[k];
+      dot += f1.n[k] * f2.n[k];
+    }
+    if (dot > 0.999 || len <= 1.0e-12) continue;    // no corner to cut
+    len = std::sqrt(len);
+    const long v = edges[e].first / nv;
+    double d = 0.0;
+    for (int k = 0; k < 3; k++) {
+      n[k] /= len;
+      d += n[k] * (cell.verts[3 * v + k] - cell.g[k]);
+    }
+    planes.insert(planes.end(), {n[0], n[1], n[2], d});
+  }
 }
 
 /* ----------------------------------------------------------------------

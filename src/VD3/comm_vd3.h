@@ -67,6 +67,7 @@ class CommVD3 : public CommTiled {
 
   int prevlayout;     // layout of the comm vd3 replaced (to go back to it)
   int images;            // 1: cells wrap around periodic faces, 0: cells end at box faces
+  int chamfer;           // 1: ghost zones cut at the cell edges (fewer ghosts)
   int slab;              // generators kept in the mid-plane normal to this axis (-1: none)
   double time_cells;     // wall time spent building cells and links (cumulative)
   bigint nmigrated;      // atoms this rank sent away in the last exchange
@@ -123,6 +124,7 @@ class CommVD3 : public CommTiled {
   void set_subbox();
   void build_links(double);
   void links_between(int src, int dst, double cut, std::vector<Link> &out) const;
+  static void edge_planes(const VD3::Cell &, std::vector<double> &);
 };
 
 }    // namespace LAMMPS_NS

@@ -101,6 +101,8 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
   }
   if (flow < 0.0) flow = 1.0 - sigma;
+  if (nlloyd > 0 && (ninitial == 0 || power))
+    error->all(FLERR, "Fix vd3/balance lloyd needs initial > 0 and plain cells (power no)");
 
   if (!dynamic_cast<CommVD3 *>(comm))
     error->all(FLERR, "Fix vd3/balance needs the vd3 decomposition: use the vd3 command first");

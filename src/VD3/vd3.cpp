@@ -42,6 +42,7 @@ void VD3Command::command(int narg, char **arg)
   auto *vd3 = dynamic_cast<CommVD3 *>(comm);
   int slab = -1;
   int images = vd3 ? vd3->images : 1;
+  int chamfer = vd3 ? vd3->chamfer : 1;
 
   enum { CENTRES, LATTICE, RANDOM, FILE } init = CENTRES;
   int nlat[3] = {1, 1, 1}, seed = 0;
@@ -80,6 +81,10 @@ void VD3Command::command(int narg, char **arg)
     } else if (strcmp(arg[iarg], "images") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "vd3 images", error);
       images = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "chamfer") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "vd3 chamfer", error);
+      chamfer = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (strcmp(arg[iarg], "slab") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "vd3 slab", error);
@@ -140,6 +145,7 @@ void VD3Command::command(int narg, char **arg)
   vd3->check_styles();
   vd3->slab = slab;
   vd3->images = images;
+  vd3->chamfer = chamfer;
   vd3->set_generators(frac, weights);
   vd3->migrate();
 

@@ -57,12 +57,17 @@ def _generators(dim, grid, shift):
 @pytest.mark.parametrize("dim", [3, 2])
 @pytest.mark.parametrize("nprocs", [4, 8])
 def test_ghosts_at_brick_centres_match_brick(run, tmp_path, dim, nprocs):
-    # generators at the brick centres give the brick cells: same ghost atoms (total and max)
+    # generators at the brick centres give the brick cells: with the zones grown along the
+    # face normals only (chamfer no) the same ghost atoms (total and max) as brick; with the
+    # default chamfered zones fewer (the edges of the zones are cut)
     brick = run(UNIFORM[dim] + "run 0\n", nprocs=nprocs, cwd=tmp_path / "brick")
-    vd3 = run(UNIFORM[dim] + "vd3\nrun 0\n", nprocs=nprocs, cwd=tmp_path / "vd3")
-    (tb, mb), (tv, mv) = _ghosts(brick, nprocs), _ghosts(vd3, nprocs)
+    vd3 = run(UNIFORM[dim] + "vd3 chamfer no\nrun 0\n", nprocs=nprocs, cwd=tmp_path / "vd3")
+    cut = run(UNIFORM[dim] + "vd3\nrun 0\n", nprocs=nprocs, cwd=tmp_path / "chamfer")
+    (tb, mb), (tv, mv), (tc, mc) = (_ghosts(brick, nprocs), _ghosts(vd3, nprocs),
+                                    _ghosts(cut, nprocs))
     assert tv == pytest.approx(tb, rel=0.03) and mv == pytest.approx(mb, rel=0.03), \
         (tb, mb, tv, mv)
+    assert tc < tv and mc <= mv, (tv, mv, tc, mc)
 
 
 @pytest.mark.parametrize("dim, nprocs", [(3, 4), (2, 8)])

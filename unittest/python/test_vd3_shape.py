@@ -92,8 +92,58 @@ def test_lloyd_setup_compact_and_balanced(run, tmp_path):
 
 
 @pytest.mark.parametrize("opt,msg", [("lloyd -1", "lloyd must be >= 0, not -1"),
-                                     ("faces round", "faces must be equal or area")])
+                                     ("faces round", "faces must be equal or area"),
+                                     ("lloyd 5", "lloyd needs initial > 0"),
+                                     ("initial 5 lloyd 5 power yes", "lloyd needs initial > 0")])
 def test_shape_keywords_refused(run, tmp_path, opt, msg):
     res = run(LJ_2D + f"vd3\nfix b all vd3/balance 10 {opt}\n", nprocs=1, cwd=tmp_path)
     assert not res.ok
     assert msg in res.stdout + res.stderr
+
+
+def _zone_counts(cut):
+    """Ghosts of one quadrant cell of the shifted LJ_2D lattice (periodic), three zones:
+    grown with square corners (brick's box), with one chamfer per corner, with round corners
+    (the atoms that are really within the cutoff of the cell)."""
+    import numpy as np
+    a = (2 / 0.8442) ** 0.5
+    pts = [((i + 0.5) * a / 2, (j + 0.5) * a / 2) for i in range(40) for j in range(40)
+           if (i + j) % 2 == 0]
+    p = np.array(pts)
+    h = L / 2
+    imgs = np.vstack([p + [sx * L, sy * L] for sx in (-1, 0, 1) for sy in (-1, 0, 1)])
+    dx = np.maximum(np.maximum(-imgs[:, 0], imgs[:, 0] - h), 0.0)
+    dy = np.maximum(np.maximum(-imgs[:, 1], imgs[:, 1] - h), 0.0)
+    outside = (dx > 0) | (dy > 0)
+    square = outside & (dx <= cut) & (dy <= cut)
+    chamfer = square & ((dx + dy) / 2 ** 0.5 <= cut)
+    round_ = outside & (dx * dx + dy * dy <= cut * cut)
+    return int(square.sum()), int(chamfer.sum()), int(round_.sum()), len(pts)
+
+
+def _ghosts(res):
+    line = next(l for l in res.stdout.splitlines() if l.startswith("Nghost:"))
+    w = line.split()
+    return float(w[1]), float(w[3]), float(w[5])    # ave, max, min
+
+
+@pytest.mark.parametrize("chamfer", ["no", "yes"])
+def test_chamfered_ghost_zone(run, tmp_path, chamfer):
+    # four square cells (quadrants) on 4 ranks, atoms off the faces: brick's square-cornered
+    # zone without chamfers, the corners cut with them, never fewer ghosts than the atoms
+    # really within the ghost cutoff; the thermo is brick's either way
+    square, cut45, round_, n = _zone_counts(2.8)
+    assert round_ <= cut45 < square
+    base = LJ_2D.replace("lattice sq2 0.8442", "lattice sq2 0.8442 origin 0.25 0.25 0")
+    steps = THERMO + "thermo 10\nrun 0\nrun 50\n"
+    ref = run("processors 2 2 1\n" + base + steps, nprocs=4, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:]
+    (tmp_path / "vd3").mkdir()
+    (tmp_path / "vd3" / "gens.txt").write_text(_quadrants(0.0))
+    res = run(base + f"vd3 init file gens.txt chamfer {chamfer}\n" + steps, nprocs=4,
+              cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    assert _ghosts(ref) == (square, square, square)
+    assert _ghosts(res) == ((cut45,) * 3 if chamfer == "yes" else (square,) * 3)
+    assert int(res.thermo[0][0]["Atoms"]) == n
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-10)
