@@ -18,7 +18,7 @@ from csph_vd3.runner import run_lammps
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "results"
 METHODS = ["brick", "rcb", "rcbtime", "vd3flow", "vd3bal", "vd3flowwall", "vd3balwall", "vd3iter",
-           "vd3tol", "vd3compact", "vd3compactwall"]
+           "vd3tol", "vd3compact", "vd3compactwall", "vd3shapecell", "vd3shape"]
 LABEL = {"brick": "brick (static)", "rcb": "tiled + balance rcb (neigh)",
          "rcbtime": "tiled + balance rcb (time)", "vd3flow": "VD3 sigma=0 (flow only)",
          "vd3bal": "VD3 sigma=0.7 (count)", "vd3flowwall": "VD3 images no, sigma=0",
@@ -26,7 +26,10 @@ LABEL = {"brick": "brick (static)", "rcb": "tiled + balance rcb (neigh)",
          "vd3iter": "VD3 sigma=0.7 (count), 5 iterations",
          "vd3tol": "VD3 sigma=0.7 (count), 5 iterations, initial 50, thresh 1.03",
          "vd3compact": "VD3 as above + compact 0.15",
-         "vd3compactwall": "VD3 images no, as above + compact 0.15"}
+         "vd3compactwall": "VD3 images no, as above + compact 0.15",
+         "vd3shapecell": "VD3 compact + faces area + lloyd 20 (zone cell)",
+         "vd3shape": "VD3 recommended: compact + faces area + lloyd 20, vd3 zone atoms"}
+TARGET = "vd3shape"    # the one setting checked against rcb (neigh) in both problems
 STEADY = 6    # 'after the start': intervals of 100 steps from step 600 on
 PROBLEMS = ["expand", "blast"]
 
@@ -108,6 +111,57 @@ def one(problem, method, nprocs, nchunk, chunk, dump, tmp):
     return rec
 
 
+PLOT = ["brick", "rcb", "vd3flow", "vd3compact", "vd3compactwall", "vd3shape"]
+PICTURE_STEPS = [0, 1000, 2000, 3000]
+
+
+def pictures(problem, tmp):
+    """Cells of the recommended setting over the atoms (owner colours) at several steps, from a
+    separate run with the cell file and an x y dump (outputs that would add gathers to the
+    timed runs)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Polygon
+    from csph_vd3.vd3_cells import read_cells, read_dump
+    cwd = tmp / f"{problem}_{TARGET}_cells"
+    deck = (HERE / "in.vd3_bench").read_text()
+    deck = deck.replace('"dump d all custom ${dumpevery} owners.dump id c_p"',
+                        '"dump d all custom ${dumpevery} owners.dump id x y c_p"')
+    deck = deck.replace("compact 0.15 faces area lloyd 20\"\nif \"${method} == brick\"",
+                        "compact 0.15 faces area lloyd 20 cells cells.txt\"\n"
+                        "if \"${method} == brick\"")
+    res = run_lammps(deck, nprocs=8, cwd=cwd, variables={"problem": problem, "method": TARGET,
+                     "nchunk": 10, "chunk": 300, "dumpevery": 1000})
+    if not res.ok:
+        raise RuntimeError(res.stdout[-1500:])
+    cells = read_cells(cwd / "cells.txt")
+    fig, axes = plt.subplots(1, len(PICTURE_STEPS), figsize=(4.2 * len(PICTURE_STEPS), 4.2))
+    cmap = plt.get_cmap("tab10")
+    for ax, step in zip(axes, PICTURE_STEPS):
+        lo, hi, cols = read_dump(cwd / "owners.dump", step)
+        ax.scatter(cols["x"], cols["y"], s=0.5, c=[cmap(int(o) % 10) for o in cols["c_p"]],
+                   linewidths=0)
+        L = hi - lo
+        for c in cells[step]:
+            for nbr, idx in c["faces"]:
+                if nbr < 0 or nbr == c["rank"]:
+                    continue
+                for sx in (-1, 0, 1):
+                    for sy in (-1, 0, 1):
+                        p = c["verts"][idx][:, :2] + [sx * L[0], sy * L[1]]
+                        ax.add_patch(Polygon(p, closed=True, fill=False, lw=0.8, ec="k"))
+            ax.plot(*c["g"][:2], "k+", ms=6)
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_aspect("equal")
+        ax.set_title(f"{problem}, step {step}", fontsize=9)
+    fig.suptitle(LABEL[TARGET], fontsize=9)
+    fig.tight_layout()
+    fig.savefig(OUT / f"cells_{problem}.png", dpi=80)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
@@ -134,6 +188,9 @@ def main():
             print(key, f"imb_final={rec['imbalance'][-1]:.3f}",
                   f"loop8={rec['loop_total']:.2f}s loop2={rec['loop_2ranks']:.2f}s", flush=True)
             (OUT / "results.json").write_text(json.dumps(data, indent=1))
+    if TARGET in args.methods and not args.quick:
+        for problem in PROBLEMS:
+            pictures(problem, tmp)
     report(data)
 
 
@@ -144,7 +201,7 @@ def report(data):
     steps = [data["chunk"] * (i + 1) for i in range(data["nchunk"])]
     fig, axes = plt.subplots(2, 3, figsize=(15, 8))
     for row, problem in enumerate(PROBLEMS):
-        for method in METHODS:
+        for method in PLOT:
             if f"{problem}/{method}" not in data["runs"]:
                 continue
             r = data["runs"][f"{problem}/{method}"]
@@ -210,7 +267,28 @@ def report(data):
                      f"{r['migrated_setup']:.0f}" if "migrated_setup" in r else "-"]
             lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
-    lines += ["![imbalance, ghosts, migration](vd3_bench.png)", ""]
+    lines += ["## Targets: " + LABEL[TARGET] + " vs rcb (neigh)", "",
+              "| problem | imbalance mean (rcb) | moved per 100 steps (rcb; ratio, target <= 0.2) "
+              "| ghost max (rcb) | ghost mean (rcb) | rebalance % of loop, 8 / 2 ranks (in the "
+              "run only; target <= 5) |", "|---|---|---|---|---|---|"]
+    for problem in PROBLEMS:
+        v, r = data["runs"].get(f"{problem}/{TARGET}"), data["runs"].get(f"{problem}/rcb")
+        if not v or not r:
+            continue
+        mv, mr = np.mean(v["moved_per_100"]), np.mean(r["moved_per_100"])
+        c8 = 100 * v["rebalance_time"] / v["loop_total"]
+        c8r = 100 * (v["rebalance_time"] - v["rebalance_setup"]) / v["loop_total"]
+        c2 = 100 * v["rebalance_time_2ranks"] / v["loop_2ranks"]
+        c2r = 100 * (v["rebalance_time_2ranks"] - v["rebalance_setup_2ranks"]) / v["loop_2ranks"]
+        lines.append(f"| {problem} | {np.mean(v['imbalance']):.3f} ({np.mean(r['imbalance']):.3f}) "
+                     f"| {mv:.1f} ({mr:.1f}; {mv / mr:.2f}) "
+                     f"| {np.mean(v['ghost_max']):.1f} ({np.mean(r['ghost_max']):.1f}) "
+                     f"| {np.mean(v['ghost_ave']):.1f} ({np.mean(r['ghost_ave']):.1f}) "
+                     f"| {c8:.1f} ({c8r:.1f}) / {c2:.1f} ({c2r:.1f}) |")
+    lines += ["", "![imbalance, ghosts, migration](vd3_bench.png)", "",
+              "Cells of the recommended setting (" + ", ".join(f"cells_{p}.png" for p in PROBLEMS)
+              + f"; steps {', '.join(map(str, PICTURE_STEPS))}):", ""]
+    lines += [f"![cells {p}](cells_{p}.png)" for p in PROBLEMS] + [""]
     (OUT / "results.md").write_text("\n".join(lines))
 
 

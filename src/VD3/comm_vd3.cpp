@@ -33,7 +33,7 @@ static constexpr double SMALL = 1.0e-9;
 /* ---------------------------------------------------------------------- */
 
 CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
-    CommTiled(lmp, oldcomm), images(1), chamfer(1), slab(-1), time_cells(0.0), nmigrated(0), nlinks(0), cutlinks(-1.0),
+    CommTiled(lmp, oldcomm), images(1), chamfer(1), zoneatoms(0), slab(-1), time_cells(0.0), nmigrated(0), nlinks(0), cutlinks(-1.0),
     nswap_vd3(0)
 {
   natoms_seen = -1;
@@ -281,6 +281,47 @@ int CommVD3::coord2proc(double *x, int &igx, int &igy, int &igz)
 }
 
 /* ----------------------------------------------------------------------
+   zone atoms: my reach along each plane of my cell, max over my atoms of n.(x - g) - d
+   (<= 0 up to round-off: the atoms are in the cell; -1e300 without atoms, as a rank
+   without atoms needs no ghosts), sent to the ranks that send me ghosts; theirs received.
+   Every atom within the ghost cutoff of one of my atoms is within it of the planes moved by
+   the reach, so the zone still holds every ghost I need.
+------------------------------------------------------------------------- */
+
+void CommVD3::tight_zones()
+{
+  const double *cp = allcells.data() + cellstart[me];
+  const int np = cp[3];
+  const double *pl = cp + 5;
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  tightmine.assign(np, -1.0e300);
+  for (int i = 0; i < nlocal; i++) {
+    const double y[3] = {x[i][0] - cp[0], x[i][1] - cp[1], x[i][2] - cp[2]};
+    for (int f = 0; f < np; f++) {
+      const double r = pl[4 * f] * y[0] + pl[4 * f + 1] * y[1] + pl[4 * f + 2] * y[2] -
+          pl[4 * f + 3];
+      if (r > tightmine[f]) tightmine[f] = r;
+    }
+  }
+  tightstart.assign(nprocs, -1);
+  int n = 0;
+  for (int b : tightto) {
+    tightstart[b] = n;
+    n += static_cast<int>(allcells[cellstart[b] + 3]);
+  }
+  tightrecv.resize(std::max(n, 1));
+  tightreq.resize(tightto.size());
+  for (std::size_t k = 0; k < tightto.size(); k++) {
+    const int b = tightto[k];
+    MPI_Irecv(tightrecv.data() + tightstart[b], static_cast<int>(allcells[cellstart[b] + 3]),
+              MPI_DOUBLE, b, 7, world, &tightreq[k]);
+  }
+  for (int b : tightfrom) MPI_Send(tightmine.data(), np, MPI_DOUBLE, b, 7, world);
+  if (!tightreq.empty()) MPI_Waitall(tightreq.size(), tightreq.data(), MPI_STATUSES_IGNORE);
+}
+
+/* ----------------------------------------------------------------------
    chamfers of the ghost zone: the zone is the cell grown by the cutoff along every face
    normal, which overshoots at an edge between two faces (a square corner for a 2-d right
    angle, a long spike for a sharp one). Every point within r of the cell also lies within r
@@ -434,6 +475,13 @@ void CommVD3::build_links(double cut)
     nrecvfrom[b] = theirs.size();
   }
   nlinks = links.size();
+  tightto.clear();
+  tightfrom.clear();
+  for (int b = 0; b < nprocs; b++) {
+    if (b == me) continue;
+    if (nsendto[b]) tightto.push_back(b);
+    if (nrecvfrom[b]) tightfrom.push_back(b);
+  }
 
   // All links to other ranks go into swap 0: MPI keeps the order of messages between two
   // ranks, so the k-th send matches the k-th posted recv. CommTiled allows one copy to self
@@ -694,22 +742,37 @@ void CommVD3::borders()
   }
 
   smaxone = smaxall = rmaxone = rmaxall = 0;
+  if (zoneatoms) tight_zones();
+  std::vector<double> moved;
 
   // send lists for every swap first: all ghosts come from owned atoms
   for (int s = 0; s < nswap; s++) {
     int nall = 0;
     for (int m = 0; m < nsendproc[s]; m++) {
       const Link &link = links[swaplink[s][m]];
+      if (zoneatoms) {
+        // the zone planes moved in to the receiver's outermost atoms (a zone's planes are in
+        // the order of the receiver's cell planes)
+        const double *reach =
+            link.proc == me ? tightmine.data() : tightrecv.data() + tightstart[link.proc];
+        moved.clear();
+        for (const auto &zone : link.zones)
+          for (std::size_t f = 0; f < zone.planes.size() / 4; f++)
+            moved.insert(moved.end(), {zone.planes[4 * f], zone.planes[4 * f + 1],
+                                       zone.planes[4 * f + 2], zone.planes[4 * f + 3] + reach[f]});
+      }
       int ncount = 0;
       for (int i : boundary) {
         const double *xi = x[i];
+        std::size_t zfirst = 0;
         for (const auto &zone : link.zones) {
           const double *z = zone.box;
+          const double *pl = zoneatoms ? moved.data() + zfirst : zone.planes.data();
+          zfirst += zone.planes.size();
           if (xi[0] < z[0] || xi[0] >= z[3] || xi[1] < z[1] || xi[1] >= z[4] || xi[2] < z[2] ||
               xi[2] >= z[5])
             continue;
           bool in = true;
-          const double *pl = zone.planes.data();
           for (std::size_t f = 0; f < zone.planes.size() / 4 && in; f++, pl += 4)
             if (pl[0] * xi[0] + pl[1] * xi[1] + pl[2] * xi[2] > pl[3]) in = false;
           if (in) {

@@ -68,6 +68,7 @@ class CommVD3 : public CommTiled {
   int prevlayout;     // layout of the comm vd3 replaced (to go back to it)
   int images;            // 1: cells wrap around periodic faces, 0: cells end at box faces
   int chamfer;           // 1: ghost zones cut at the cell edges (fewer ghosts)
+  int zoneatoms;         // 1: ghost zones around the receiver's atoms, not its whole cell
   int slab;              // generators kept in the mid-plane normal to this axis (-1: none)
   double time_cells;     // wall time spent building cells and links (cumulative)
   bigint nmigrated;      // atoms this rank sent away in the last exchange
@@ -125,6 +126,14 @@ class CommVD3 : public CommTiled {
   void build_links(double);
   void links_between(int src, int dst, double cut, std::vector<Link> &out) const;
   static void edge_planes(const VD3::Cell &, std::vector<double> &);
+
+  // zone atoms: every receiver tells its senders how far its atoms reach along each of its
+  // cell planes, at every borders(); the senders move the zone planes in by the rest
+  std::vector<int> tightto, tightfrom;          // ranks I send ghosts to / that send me ghosts
+  std::vector<double> tightmine, tightrecv;     // my reach per plane; theirs (tightfrom order)
+  std::vector<int> tightstart;                  // rank -> first plane in tightrecv (-1: none)
+  std::vector<MPI_Request> tightreq;
+  void tight_zones();
 };
 
 }    // namespace LAMMPS_NS

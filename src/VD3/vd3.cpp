@@ -43,6 +43,7 @@ void VD3Command::command(int narg, char **arg)
   int slab = -1;
   int images = vd3 ? vd3->images : 1;
   int chamfer = vd3 ? vd3->chamfer : 1;
+  int zoneatoms = vd3 ? vd3->zoneatoms : 0;
 
   enum { CENTRES, LATTICE, RANDOM, FILE } init = CENTRES;
   int nlat[3] = {1, 1, 1}, seed = 0;
@@ -85,6 +86,12 @@ void VD3Command::command(int narg, char **arg)
     } else if (strcmp(arg[iarg], "chamfer") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "vd3 chamfer", error);
       chamfer = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "zone") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "vd3 zone", error);
+      if (strcmp(arg[iarg + 1], "cell") == 0) zoneatoms = 0;
+      else if (strcmp(arg[iarg + 1], "atoms") == 0) zoneatoms = 1;
+      else error->all(FLERR, iarg + 1, "vd3 zone must be cell or atoms");
       iarg += 2;
     } else if (strcmp(arg[iarg], "slab") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "vd3 slab", error);
@@ -146,6 +153,7 @@ void VD3Command::command(int narg, char **arg)
   vd3->slab = slab;
   vd3->images = images;
   vd3->chamfer = chamfer;
+  vd3->zoneatoms = zoneatoms;
   vd3->set_generators(frac, weights);
   vd3->migrate();
 

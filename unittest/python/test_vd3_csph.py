@@ -110,6 +110,15 @@ def test_csph_summation_pairs_load_walls_iterations(run, tmp_path):
              "fix b all vd3/balance 10 sigma 0.5 load pairs iterations 3", 4)
 
 
+def test_csph_recommended_setting_zone_atoms(run, tmp_path):
+    # ghost zones around the receivers' particles (zone atoms), area-weighted faces, Lloyd
+    # steps at setup: the ghosts carry fix csph's per-particle state as before
+    _compare(run, tmp_path, "adaptive",
+             "vd3 init random 7 zone atoms\n"
+             "fix b all vd3/balance 20 sigma 0.7 load count scale distance gain 0.5 iterations 5 "
+             "initial 50 thresh 1.03 compact 0.15 faces area lloyd 20", 4)
+
+
 def test_csph_power_cells_every_50(run, tmp_path):
     _compare(run, tmp_path, "adaptive",
              "vd3 init random 11\nfix b all vd3/balance 50 sigma 0.8 load count power yes", 4)

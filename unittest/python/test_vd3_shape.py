@@ -51,15 +51,15 @@ def test_faces_area_tiny_face_does_not_pull(run, tmp_path):
 
 @pytest.mark.parametrize("nprocs", [1, 2, 4, 8])
 def test_faces_area_lloyd_keep_thermo(run, tmp_path, nprocs):
-    # the recommended line, rebalancing every 20 steps: thermo equals comm brick, every atom
-    # once
+    # the recommended setting (zone atoms, faces area, lloyd), rebalancing every 20 steps:
+    # thermo equals comm brick, every atom once
     steps = THERMO + "thermo 100\nrun 1000\n"
     ref = run(LJ_2D + steps, nprocs=nprocs, cwd=tmp_path / "brick")
     assert ref.ok, ref.stdout[-2000:]
     fix = ("fix b all vd3/balance 20 sigma 0.7 load count scale distance gain 0.5 iterations 5 "
            "initial 50 thresh 1.02 compact 0.15 faces area lloyd 20\n")
-    res = run(LJ_2D + "vd3 init random 5\n" + fix + tag_dump(250) + steps, nprocs=nprocs,
-              cwd=tmp_path / "vd3")
+    res = run(LJ_2D + "vd3 init random 5 zone atoms\n" + fix + tag_dump(250) + steps,
+              nprocs=nprocs, cwd=tmp_path / "vd3")
     assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
     assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-8,
                        columns=[c for c in res.thermo[-1][0] if c not in ("Step", "Atoms")])
@@ -101,7 +101,7 @@ def test_shape_keywords_refused(run, tmp_path, opt, msg):
     assert msg in res.stdout + res.stderr
 
 
-def _zone_counts(cut):
+def _zone_counts(cut, inset=0.0):
     """Ghosts of one quadrant cell of the shifted LJ_2D lattice (periodic), three zones:
     grown with square corners (brick's box), with one chamfer per corner, with round corners
     (the atoms that are really within the cutoff of the cell)."""
@@ -112,13 +112,28 @@ def _zone_counts(cut):
     p = np.array(pts)
     h = L / 2
     imgs = np.vstack([p + [sx * L, sy * L] for sx in (-1, 0, 1) for sy in (-1, 0, 1)])
-    dx = np.maximum(np.maximum(-imgs[:, 0], imgs[:, 0] - h), 0.0)
-    dy = np.maximum(np.maximum(-imgs[:, 1], imgs[:, 1] - h), 0.0)
-    outside = (dx > 0) | (dy > 0)
+    outside = ((imgs[:, 0] < 0) | (imgs[:, 0] > h) | (imgs[:, 1] < 0) | (imgs[:, 1] > h))
+    # distances beyond the square [inset, h - inset] (the cell, or its atoms' extent)
+    dx = np.maximum(np.maximum(inset - imgs[:, 0], imgs[:, 0] - h + inset), 0.0)
+    dy = np.maximum(np.maximum(inset - imgs[:, 1], imgs[:, 1] - h + inset), 0.0)
     square = outside & (dx <= cut) & (dy <= cut)
     chamfer = square & ((dx + dy) / 2 ** 0.5 <= cut)
     round_ = outside & (dx * dx + dy * dy <= cut * cut)
     return int(square.sum()), int(chamfer.sum()), int(round_.sum()), len(pts)
+
+
+def _needed(cut):
+    """atoms of the other quadrants (periodic images) within cut of an atom of one quadrant"""
+    import numpy as np
+    a = (2 / 0.8442) ** 0.5
+    p = np.array([((i + 0.5) * a / 2, (j + 0.5) * a / 2) for i in range(40) for j in range(40)
+                  if (i + j) % 2 == 0])
+    h = L / 2
+    imgs = np.vstack([p + [sx * L, sy * L] for sx in (-1, 0, 1) for sy in (-1, 0, 1)])
+    own = p[(p[:, 0] < h) & (p[:, 1] < h)]
+    other = imgs[(imgs[:, 0] < 0) | (imgs[:, 0] > h) | (imgs[:, 1] < 0) | (imgs[:, 1] > h)]
+    d2 = ((other[:, None, :] - own[None, :, :]) ** 2).sum(-1).min(1)
+    return int((d2 <= cut * cut).sum())
 
 
 def _ghosts(res):
@@ -147,3 +162,58 @@ def test_chamfered_ghost_zone(run, tmp_path, chamfer):
     assert _ghosts(res) == ((cut45,) * 3 if chamfer == "yes" else (square,) * 3)
     assert int(res.thermo[0][0]["Atoms"]) == n
     assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-10)
+
+
+def test_zone_atoms_ghost_count(run, tmp_path):
+    # zone atoms: the zones of the quadrant cells of the test above end at the cutoff from the
+    # outermost atoms (a quarter lattice spacing inside every face), not from the faces: at
+    # most the atoms of that chamfered zone, never fewer than the atoms really within the
+    # cutoff of an owned atom (measured: exactly those, 132), and the thermo of brick
+    a = (2 / 0.8442) ** 0.5
+    cell, _, _, n = _zone_counts(2.8)
+    _, tight, round_, _ = _zone_counts(2.8, inset=0.25 * a)
+    assert round_ <= tight < cell
+    base = LJ_2D.replace("lattice sq2 0.8442", "lattice sq2 0.8442 origin 0.25 0.25 0")
+    steps = THERMO + "thermo 10\nrun 0\nrun 50\n"
+    ref = run("processors 2 2 1\n" + base + steps, nprocs=4, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:]
+    (tmp_path / "vd3").mkdir()
+    (tmp_path / "vd3" / "gens.txt").write_text(_quadrants(0.0))
+    res = run(base + "vd3 init file gens.txt zone atoms\n" + steps, nprocs=4,
+              cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    ave, mx, mn = _ghosts(res)
+    assert ave == mx == mn
+    assert _needed(2.8) <= ave <= tight, (ave, tight)
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-10)
+
+
+def test_zone_atoms_violent_motion_empty_ranks(run, tmp_path):
+    # a liquid slab streaming at 40 sigma/tau through vacuum, generators bunched in a corner
+    # (cells smaller than the cutoff, ranks without atoms: they ask for no ghosts at all),
+    # rebalanced every 50 steps: thermo of brick, every atom once
+    from vd3_inputs import LJ_MELT, bunched
+    base = LJ_MELT.replace("create_atoms 1 box", "region half block 0 3 EDGE EDGE EDGE EDGE\n"
+                           "create_atoms 1 region half")
+    base = base.replace("fix 1 all nve", "velocity all set 40.0 3.0 0.0 sum yes\nfix 1 all nve")
+    base = base.replace("units lj", "units lj\nprocessors 1 * *")
+    steps = THERMO + "thermo 100\nrun 1000\n"
+    ref = run(base + steps, nprocs=8, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:]
+    (tmp_path / "vd3").mkdir()
+    (tmp_path / "vd3" / "gens.txt").write_text(bunched(8, lo=0.5, spread=0.4, seed=3))
+    res = run(base + "vd3 init file gens.txt zone atoms\n"
+              "fix b all vd3/balance 50 sigma 1.0 gain 0.05\n" + tag_dump(100)
+              + steps.replace("atoms", "atoms f_b[7]"), nprocs=8, cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-8)
+    assert min(r["f_b[7]"] for r in res.thermo[-1]) == 0    # some rank owned no atom
+    n = int(res.thermo[-1][0]["Atoms"])
+    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
+        assert snap == list(range(1, n + 1))
+
+
+def test_zone_refused(run, tmp_path):
+    res = run(LJ_2D + "vd3 zone box\n", nprocs=1, cwd=tmp_path)
+    assert not res.ok
+    assert "vd3 zone must be cell or atoms" in res.stdout + res.stderr
