@@ -136,11 +136,17 @@ def pictures(problem, tmp):
     if not res.ok:
         raise RuntimeError(res.stdout[-1500:])
     cells = read_cells(cwd / "cells.txt")
-    fig, axes = plt.subplots(1, len(PICTURE_STEPS), figsize=(4.2 * len(PICTURE_STEPS), 4.2))
+    # the expansion fills a quarter to a half of its box: show the matter, not the vacuum
+    xmax = max(read_dump(cwd / "owners.dump", s)[2]["x"].max() for s in PICTURE_STEPS)
+    lo0, hi0, _ = read_dump(cwd / "owners.dump", 0)
+    xhi = min(hi0[0], xmax + 0.15 * (hi0[1] - lo0[1]))
+    aspect = (hi0[1] - lo0[1]) / (xhi - lo0[0])
+    fig, axes = plt.subplots(1, len(PICTURE_STEPS),
+                             figsize=(4.2 * len(PICTURE_STEPS), 4.2 * aspect + 0.6))
     cmap = plt.get_cmap("tab10")
     for ax, step in zip(axes, PICTURE_STEPS):
         lo, hi, cols = read_dump(cwd / "owners.dump", step)
-        ax.scatter(cols["x"], cols["y"], s=0.5, c=[cmap(int(o) % 10) for o in cols["c_p"]],
+        ax.scatter(cols["x"], cols["y"], s=1.5, c=[cmap(int(o) % 10) for o in cols["c_p"]],
                    linewidths=0)
         L = hi - lo
         for c in cells[step]:
@@ -152,7 +158,7 @@ def pictures(problem, tmp):
                         p = c["verts"][idx][:, :2] + [sx * L[0], sy * L[1]]
                         ax.add_patch(Polygon(p, closed=True, fill=False, lw=0.8, ec="k"))
             ax.plot(*c["g"][:2], "k+", ms=6)
-        ax.set_xlim(lo[0], hi[0])
+        ax.set_xlim(lo[0], xhi)
         ax.set_ylim(lo[1], hi[1])
         ax.set_aspect("equal")
         ax.set_title(f"{problem}, step {step}", fontsize=9)
