@@ -217,3 +217,25 @@ def test_zone_refused(run, tmp_path):
     res = run(LJ_2D + "vd3 zone box\n", nprocs=1, cwd=tmp_path)
     assert not res.ok
     assert "vd3 zone must be cell or atoms" in res.stdout + res.stderr
+
+
+@pytest.mark.parametrize("install,fix", [
+    ("vd3 init random 17 images no zone atoms",
+     "fix b all vd3/balance 10 sigma 0.5 scale distance faces area"),
+    ("vd3 init random 11 zone atoms chamfer no",
+     "fix b all vd3/balance 25 sigma 0.8 load count power yes")])
+def test_zone_atoms_3d_walls_power_keep_thermo(run, tmp_path, install, fix):
+    # 3-d melt: cells ending at the periodic faces, and power cells, with the ghost zones
+    # around the atoms: thermo of brick over 1000 steps, every atom once
+    from vd3_inputs import LJ_MELT
+    steps = THERMO + "thermo 100\nrun 1000\n"
+    ref = run(LJ_MELT + steps, nprocs=4, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:]
+    res = run(LJ_MELT + install + "\n" + fix + "\n" + tag_dump(250) + steps, nprocs=4,
+              cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-8,
+                       columns=[c for c in res.thermo[-1][0] if c not in ("Step", "Atoms")])
+    n = int(ref.thermo[-1][0]["Atoms"])
+    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
+        assert snap == list(range(1, n + 1))
