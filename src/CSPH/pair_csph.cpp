@@ -50,8 +50,8 @@ static const char *const LIMITER_NAMES[] = {"none", "minmod", "vanleer"};
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
-    comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), ngrad(NGRAD), grad(nullptr), pk(nullptr),
-    rates(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), hatom(nullptr), eta(0.0),
+    comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), ngrad(ngrad_of(true, true)), grad(nullptr), pk(nullptr),
+    rates(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), pgs(5), hatom(nullptr), eta(0.0),
     knorm(0.0), dimension(3)
 {
   restartinfo = 1;
@@ -193,7 +193,7 @@ void PairCSPH::init_style()
   if (eta > 0.0 && hub->summation())
     error->all(FLERR, "Pair csph h adaptive requires fix csph density continuity");
   dimension = domain->dimension;
-  ngrad = dimension == 3 ? NGRAD : 7;
+  ngrad = ngrad_of(dimension == 3, solver == HLLC || solver == EXACT);
   if (kernel == WENDLAND_C2) knorm = Kernel<WENDLAND_C2>::norm(dimension);
   if (kernel == WENDLAND_C4) knorm = Kernel<WENDLAND_C4>::norm(dimension);
   if (kernel == CUBIC) knorm = Kernel<CUBIC>::norm(dimension);
@@ -342,7 +342,11 @@ void PairCSPH::compute(int eflag, int vflag)
   }
   if (order == 2) {
     if (!hub->summation()) CSPH_GK(collect_pairs);
-    CSPH_GK(gradients);
+    const bool grho = solver == HLLC || solver == EXACT;
+    if (dimension == 2)
+      grho ? gradients<F_2D | F_GRHO>() : gradients<F_2D>();
+    else
+      grho ? gradients<F_GRHO>() : gradients<0>();
   }
 #undef CSPH_GK
 #undef CSPH_G
@@ -388,13 +392,13 @@ template <int KERNEL> void PairCSPH::density_sum()
     const int itype = type[i];
     const double mi = rmass ? rmass[i] : mass[itype];
     const int *jl = pair_j.data() + pair_off[ii];
-    const double *pg = pair_geom.data() + 3 * pair_off[ii];
+    const double *pg = pair_geom.data() + pgs * pair_off[ii];
     const int n = pair_off[ii + 1] - pair_off[ii];
     double rhoi = 0.0;
     for (int k = 0; k < n; k++) {
       const int j = jl[k];
       const int jtype = type[j];
-      const double w = wnorm[itype][jtype] * Kernel<KERNEL>::f(pg[3 * k] * hinv[itype][jtype]);
+      const double w = wnorm[itype][jtype] * Kernel<KERNEL>::f(pg[pgs * k + PG_R] * hinv[itype][jtype]);
       rhoi += (rmass ? rmass[j] : mass[jtype]) * w;
       if (newton || j < nlocal) rho[j] += mi * w;
     }
@@ -411,15 +415,18 @@ template <int KERNEL> void PairCSPH::density_sum()
 }
 
 /* ----------------------------------------------------------------------
-   the in-range neighbours of i into the nb arrays, with their geometry; returns their number.
+   the in-range neighbours of i with their geometry; returns their number. OUT = 0: into the
+   nb arrays (j, dx dy dz r 1/r G); OUT = 1: j into oj, (r, G, e) into og (stride pgs).
    The scan stores every entry and advances only on the in-range ones (no branch on data);
-   list order is kept, so sums come out as with a plain loop over the list.
+   list order is kept, so sums come out as with a plain loop over the list. oj needs room
+   for all numneigh[i] entries.
 ------------------------------------------------------------------------- */
 
-template <int KERNEL, int FLAGS> int PairCSPH::gather(int i)
+template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, double *og)
 {
   constexpr bool HVAR = (FLAGS & F_HVAR) != 0;
   constexpr bool D3 = (FLAGS & F_2D) == 0;
+  constexpr int S = D3 ? 5 : 4;
   const double *x0 = atom->x[0];
   const int *type = atom->type;
   const int itype = type[i];
@@ -429,7 +436,7 @@ template <int KERNEL, int FLAGS> int PairCSPH::gather(int i)
   const double hai = HVAR ? ha[i] : 0.0;
   const int *jlist = list->firstneigh[i];
   const int jnum = list->numneigh[i];
-  int *bj = nbj;
+  int *bj = oj;
   double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
   double *br = nbd + NB_R * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
   double *bh = nbd + NB_H * nbcap;
@@ -475,96 +482,101 @@ template <int KERNEL, int FLAGS> int PairCSPH::gather(int i)
       hi = hinv_i[jtype];
       gn = gnorm_i[jtype];
     }
-    bdx[k] = x0[3 * j] - xi;
-    bdy[k] = x0[3 * j + 1] - yi;
-    if (D3) bdz[k] = x0[3 * j + 2] - zi;
-    br[k] = r;
-    bri[k] = 1.0 / r;
-    bg[k] = gn * Kernel<KERNEL>::g(r * hi);
+    const double dx = x0[3 * j] - xi, dy = x0[3 * j + 1] - yi;
+    const double dz = D3 ? x0[3 * j + 2] - zi : 0.0;
+    const double rinv = 1.0 / r;
+    const double G = gn * Kernel<KERNEL>::g(r * hi);
+    if constexpr (OUT) {
+      double *g = og + S * k;
+      g[PG_R] = r;
+      g[PG_G] = G;
+      g[PG_EX] = dx * rinv;
+      g[PG_EY] = dy * rinv;
+      if constexpr (D3) g[PG_EZ] = dz * rinv;
+    } else {
+      bdx[k] = dx;
+      bdy[k] = dy;
+      if (D3) bdz[k] = dz;
+      br[k] = r;
+      bri[k] = rinv;
+      bg[k] = G;
+    }
   }
   return n;
 }
 
 /* ----------------------------------------------------------------------
-   the pairs in range of every list entry and their (r, 1/r, G): entry ii has the pairs
+   the pairs in range of every list entry and their (r, G, e): entry ii has the pairs
    [pair_off[ii], pair_off[ii+1]) of pair_j and pair_geom
 ------------------------------------------------------------------------- */
 
 template <int KERNEL, int FLAGS> void PairCSPH::collect_pairs()
 {
-  const int *bj = nbj;
-  const double *br = nbd + NB_R * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
+  constexpr bool D3 = (FLAGS & F_2D) == 0;
+  constexpr int S = D3 ? 5 : 4;
+  pgs = S;
   pair_off.resize(list->inum + 1);
   bigint off = 0;
   for (int ii = 0; ii < list->inum; ii++) {
-    const int n = gather<KERNEL, FLAGS>(list->ilist[ii]);
+    const int i = list->ilist[ii];
+    const int jnum = list->numneigh[i];
     pair_off[ii] = off;
-    if ((bigint) pair_j.size() < off + n) {
+    if ((bigint) pair_j.size() < off + jnum) {
       // projected from the pairs per particle so far, with 10 % to spare
-      const bigint grow = (bigint) (1.1 * (double) (off + n) * list->inum / (ii + 1)) + 1024;
+      const bigint grow =
+          (bigint) (1.1 * (double) (off + jnum) * list->inum / (ii + 1)) + jnum + 1024;
       pair_j.resize(grow);
-      pair_geom.resize(3 * grow);
+      pair_geom.resize(S * grow);
     }
-    int *pj = pair_j.data() + off;
-    double *pg = pair_geom.data() + 3 * off;
-    for (int k = 0; k < n; k++) {
-      pj[k] = bj[k];
-      pg[3 * k] = br[k];
-      pg[3 * k + 1] = bri[k];
-      pg[3 * k + 2] = bg[k];
-    }
-    off += n;
+    off += gather<KERNEL, FLAGS, 1>(i, pair_j.data() + off, pair_geom.data() + S * off);
   }
   pair_off[list->inum] = off;
 }
 
 /* ----------------------------------------------------------------------
-   particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of rho, P, v
+   particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of P, v (and rho)
 ------------------------------------------------------------------------- */
 
-template <int KERNEL, int FLAGS> void PairCSPH::gradients()
+template <int FLAGS> void PairCSPH::gradients()
 {
   constexpr bool D3 = (FLAGS & F_2D) == 0;
-  constexpr int NG = D3 ? NGRAD : 7;
-  // offsets: grad rho, grad P, symmetric grad v
-  constexpr int GR = 0, GP = D3 ? 3 : 2, GV = D3 ? 6 : 4;
+  constexpr bool RHO = (FLAGS & F_GRHO) != 0;
+  constexpr int NG = ngrad_of(D3, RHO);
+  constexpr int S = D3 ? 5 : 4;
+  // offsets: grad P, symmetric grad v, grad rho
+  constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton = force->newton_pair;
   double *gf = grad;
   const double *q0 = pk[0];
   if (nall) memset(gf, 0, sizeof(double) * NG * nall);
-  const double *x0 = atom->x[0];
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const double *qi = q0 + NPACK * i;
     const double voli = qi[PM] * qi[PRINV];
     const double rhoi = qi[PRHO], pi = qi[PP], vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
-    const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
     const int *jl = pair_j.data() + pair_off[ii];
-    const double *pg = pair_geom.data() + 3 * pair_off[ii];
+    const double *pg = pair_geom.data() + S * pair_off[ii];
     const int n = pair_off[ii + 1] - pair_off[ii];
     double gi[NG] = {0.0};
     for (int k = 0; k < n; k++) {
       const int j = jl[k];
-      // G/r times (x_j - x_i) = grad_i W_ij
-      const double gr = pg[3 * k + 2] * pg[3 * k + 1];
-      const double gx = gr * (x0[3 * j] - xi), gy = gr * (x0[3 * j + 1] - yi);
-      const double gz = D3 ? gr * (x0[3 * j + 2] - zi) : 0.0;
+      // G e = grad_i W_ij
+      const double *g = pg + S * k;
+      const double gx = g[PG_G] * g[PG_EX], gy = g[PG_G] * g[PG_EY];
+      const double gz = D3 ? g[PG_G] * g[PG_EZ] : 0.0;
       const double *qj = q0 + NPACK * j;
       const double volj = qj[PM] * qj[PRINV];
-      const double drh = qj[PRHO] - rhoi, dp = qj[PP] - pi;
+      const double dp = qj[PP] - pi;
       const double dvx = qj[PV] - vxi, dvy = qj[PV + 1] - vyi;
       double gij[NG];
-      gij[GR] = drh * gx;
-      gij[GR + 1] = drh * gy;
       gij[GP] = dp * gx;
       gij[GP + 1] = dp * gy;
       gij[GV] = dvx * gx;
       gij[GV + 1] = dvy * gy;
       if constexpr (D3) {
         const double dvz = qj[PV + 2] - vzi;
-        gij[GR + 2] = drh * gz;
         gij[GP + 2] = dp * gz;
         gij[GV + 2] = dvz * gz;
         gij[GV + 3] = 0.5 * (dvx * gy + dvy * gx);
@@ -572,6 +584,12 @@ template <int KERNEL, int FLAGS> void PairCSPH::gradients()
         gij[GV + 5] = 0.5 * (dvy * gz + dvz * gy);
       } else {
         gij[GV + 2] = 0.5 * (dvx * gy + dvy * gx);
+      }
+      if constexpr (RHO) {
+        const double drh = qj[PRHO] - rhoi;
+        gij[GR] = drh * gx;
+        gij[GR + 1] = drh * gy;
+        if constexpr (D3) gij[GR + 2] = drh * gz;
       }
       for (int a = 0; a < NG; a++) gi[a] += volj * gij[a];
       if (newton || j < nlocal) {
@@ -597,10 +615,12 @@ template <int RECON> static inline double limit(double s, double d);
 // the arithmetic
 template <> inline double limit<PairCSPH::MINMOD>(double s, double d)
 {
-  // the one of smaller magnitude if both have one sign, else 0 (= 0.5 (copysign(m, s) +
-  // copysign(m, d)) with m = min(|s|, |d|), in fewer operations)
-  const double m = std::fabs(s) < std::fabs(d) ? s : d;
-  return s * d > 0.0 ? m : 0.0;
+  // the one of smaller magnitude if both have one sign, else 0. Written with min and copysign
+  // (bit operations): a select on s d > 0 compiles to a branch that the signs of the data
+  // mispredict
+  const double as = std::fabs(s), ad = std::fabs(d);
+  const double m = as < ad ? as : ad;    // minsd (std::fmin is a call: NaN rules)
+  return 0.5 * (std::copysign(m, s) + std::copysign(m, d));
 }
 template <> inline double limit<PairCSPH::VANLEER>(double s, double d)
 {
@@ -615,8 +635,12 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
   constexpr bool D3 = (FLAGS & F_2D) == 0;
   // the pairs of the step are stored (order 2, summation density): no range scan here
   constexpr bool PAIRS = RECON != FIRST || (FLAGS & F_PAIRS) != 0;
-  constexpr int NG = D3 ? NGRAD : 7;
-  constexpr int GR = 0, GP = D3 ? 3 : 2, GV = D3 ? 6 : 4;
+  constexpr int S = D3 ? 5 : 4;
+  // the density is reconstructed for the solvers whose solution it enters beyond the
+  // impedance rho c (hllc: the mass fluxes rho (S - u); exact)
+  constexpr bool RRHO = RECON != FIRST && (SOLVER == HLLC || SOLVER == EXACT);
+  constexpr int NG = ngrad_of(D3, RRHO);
+  constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
   double *f0 = atom->f[0];
   double *r0 = rates[0];
   const double *q0 = pk[0];
@@ -630,7 +654,6 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
   const int *bj = nbj;
   const double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
   const double *br = nbd + NB_R * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
-  const double *x0 = atom->x[0];
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -641,39 +664,37 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     const double mi = qi[PM];
     const double *gi = RECON != FIRST ? gf + NG * i : nullptr;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
-    // order 2: the pairs in range and (r, 1/r, G) as the gradient pass found them
+    // order 2: the pairs in range and (r, G, e) as the gradient pass found them
     int n;
     const int *jl = bj;
     const double *pg = nullptr;
-    const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
     if constexpr (PAIRS) {
       n = pair_off[ii + 1] - pair_off[ii];
       jl = pair_j.data() + pair_off[ii];
-      pg = pair_geom.data() + 3 * pair_off[ii];
+      pg = pair_geom.data() + S * pair_off[ii];
     } else {
-      n = gather<KERNEL, FLAGS>(i);
+      n = gather<KERNEL, FLAGS, 0>(i, nbj, nullptr);
     }
 
     for (int k = 0; k < n; k++) {
       const int j = jl[k];
       const int jtype = type[j];
-      double dx, dy, dz, r, rinv, G;
+      double r, G, ex, ey, ez;
       if constexpr (PAIRS) {
-        dx = x0[3 * j] - xi;
-        dy = x0[3 * j + 1] - yi;
-        dz = D3 ? x0[3 * j + 2] - zi : 0.0;
-        r = pg[3 * k];
-        rinv = pg[3 * k + 1];
-        G = pg[3 * k + 2];
+        const double *g = pg + S * k;
+        r = g[PG_R];
+        G = g[PG_G];
+        ex = g[PG_EX];
+        ey = g[PG_EY];
+        ez = D3 ? g[PG_EZ] : 0.0;
       } else {
-        dx = bdx[k];
-        dy = bdy[k];
-        dz = D3 ? bdz[k] : 0.0;
+        const double rinv = bri[k];
         r = br[k];
-        rinv = bri[k];
         G = bg[k];
+        ex = bdx[k] * rinv;
+        ey = bdy[k] * rinv;
+        ez = D3 ? bdz[k] * rinv : 0.0;
       }
-      const double ex = dx * rinv, ey = dy * rinv, ez = D3 ? dz * rinv : 0.0;
       const double *qj = q0 + NPACK * j;
       const double ui = D3 ? vxi * ex + vyi * ey + vzi * ez : vxi * ex + vyi * ey;
       const double uj = D3 ? qj[PV] * ex + qj[PV + 1] * ey + qj[PV + 2] * ez
@@ -683,14 +704,16 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       State L{rhoi, ui, pi, ci}, R{rhoj, uj, pj, cj};
       const double pf = pfloor[itype] > pfloor[jtype] ? pfloor[itype] : pfloor[jtype];
       if constexpr (RECON != FIRST) {
-        // reconstruct rho, u, P to the pair midpoint (c stays the particle's); keep first
-        // order if non-physical
+        // reconstruct u, P (and rho for hllc, exact) to the pair midpoint (c stays the
+        // particle's); keep first order if non-physical
         const double hr = 0.5 * r;
         const double *gj = gf + NG * j;
-        double sri, srj, spi, spj, si, sj;
+        double sri = 0.0, srj = 0.0, spi, spj, si, sj;
         if constexpr (D3) {
-          sri = gi[GR] * ex + gi[GR + 1] * ey + gi[GR + 2] * ez;
-          srj = gj[GR] * ex + gj[GR + 1] * ey + gj[GR + 2] * ez;
+          if constexpr (RRHO) {
+            sri = gi[GR] * ex + gi[GR + 1] * ey + gi[GR + 2] * ez;
+            srj = gj[GR] * ex + gj[GR + 1] * ey + gj[GR + 2] * ez;
+          }
           spi = gi[GP] * ex + gi[GP + 1] * ey + gi[GP + 2] * ez;
           spj = gj[GP] * ex + gj[GP + 1] * ey + gj[GP + 2] * ez;
           // e.grad(v).e from the symmetric part
@@ -701,24 +724,29 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
           sj = gj[GV] * exx + gj[GV + 1] * eyy + gj[GV + 2] * ezz + gj[GV + 3] * exy +
               gj[GV + 4] * exz + gj[GV + 5] * eyz;
         } else {
-          sri = gi[GR] * ex + gi[GR + 1] * ey;
-          srj = gj[GR] * ex + gj[GR + 1] * ey;
+          if constexpr (RRHO) {
+            sri = gi[GR] * ex + gi[GR + 1] * ey;
+            srj = gj[GR] * ex + gj[GR + 1] * ey;
+          }
           spi = gi[GP] * ex + gi[GP + 1] * ey;
           spj = gj[GP] * ex + gj[GP + 1] * ey;
           const double exx = ex * ex, eyy = ey * ey, exy = 2.0 * ex * ey;
           si = gi[GV] * exx + gi[GV + 1] * eyy + gi[GV + 2] * exy;
           sj = gj[GV] * exx + gj[GV + 1] * eyy + gj[GV + 2] * exy;
         }
-        const double dr = 0.5 * (rhoj - rhoi);
-        const double rl = rhoi + limit<RECON>(hr * sri, dr);
-        const double rr = rhoj - limit<RECON>(hr * srj, dr);
+        double rl = rhoi, rr = rhoj;
+        if constexpr (RRHO) {
+          const double dr = 0.5 * (rhoj - rhoi);
+          rl += limit<RECON>(hr * sri, dr);
+          rr -= limit<RECON>(hr * srj, dr);
+        }
         const double dp = 0.5 * (pj - pi);
         const double pl = pi + limit<RECON>(hr * spi, dp);
         const double pr = pj - limit<RECON>(hr * spj, dp);
         const double du = 0.5 * (uj - ui);
         const double ul = ui + limit<RECON>(hr * si, du);
         const double ur = uj - limit<RECON>(hr * sj, du);
-        if (rl > 0.0 && rr > 0.0 && pl >= pf && pr >= pf) {
+        if ((!RRHO || (rl > 0.0 && rr > 0.0)) && pl >= pf && pr >= pf) {
           L = State{rl, ul, pl, ci};
           R = State{rr, ur, pr, cj};
         }
@@ -762,7 +790,9 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       const double w = 2.0 * G * rhoinvi * qj[PRINV];
       const double fp = w * mi * mj * ps;
       // f_i = (x_i - x_j) fp/r
-      if constexpr ((FLAGS & F_VIRIAL) != 0) ev_tally(i, j, nlocal, newton, 0.0, 0.0, fp * rinv, -dx, -dy, -dz);
+      // f_i = -fp e: the virial of the pair with d = x_i - x_j = -r e
+      if constexpr ((FLAGS & F_VIRIAL) != 0)
+        ev_tally(i, j, nlocal, newton, 0.0, 0.0, fp / r, -r * ex, -r * ey, -r * ez);
       fxi -= fp * ex;
       fyi -= fp * ey;
       if (D3) fzi -= fp * ez;

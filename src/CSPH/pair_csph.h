@@ -62,10 +62,11 @@ class PairCSPH : public Pair {
 
   int comm_mode;
   int nmax_grad, nmax_pack;
-  // particle gradients (order 2), ngrad per atom (flat, stride ngrad): grad rho, grad P, then
-  // the symmetric part of grad v (3-D: xx yy zz xy xz yz, 2-D: xx yy xy): only e.grad(v).e
-  // enters the reconstruction
-  static constexpr int NGRAD = 12;
+  // particle gradients (order 2), ngrad per atom (flat, stride ngrad): grad P, the symmetric
+  // part of grad v (3-D: xx yy zz xy xz yz, 2-D: xx yy xy; only e.grad(v).e enters the
+  // reconstruction), then grad rho for the solvers whose solution depends on the densities
+  // beyond the impedance (hllc, exact); acoustic and impedance take Z = rho c of the particle
+  static constexpr int ngrad_of(bool d3, bool rho) { return (d3 ? 9 : 5) + (rho ? (d3 ? 3 : 2) : 0); }
   int ngrad;
   double *grad;
   // per-atom inputs of the pair loops in one cache line: vx vy vz rho P c 1/rho m
@@ -80,10 +81,13 @@ class PairCSPH : public Pair {
   int *nbj;
   std::vector<char> type_uniform;    // per type: one cut-off and h for all its pairs
   double *nbd;
-  template <int KERNEL, int FLAGS> int gather(int i);
+  template <int KERNEL, int FLAGS, int OUT> int gather(int i, int *oj, double *og);
   template <int KERNEL, int FLAGS> void collect_pairs();
   // order 2 or summation density: the pairs in range of list entry ii are
-  // [pair_off[ii], pair_off[ii+1]) of pair_j, with (r, 1/r, G) in pair_geom (collect_pairs)
+  // [pair_off[ii], pair_off[ii+1]) of pair_j, with r, G and the unit vector e = (x_j - x_i)/r
+  // in pair_geom, pgs values per pair (5 in 3-D, 4 in 2-D: no e_z) (collect_pairs)
+  enum { PG_R = 0, PG_G, PG_EX, PG_EY, PG_EZ };
+  int pgs;
   std::vector<bigint> pair_off;
   std::vector<int> pair_j;
   std::vector<double> pair_geom;
@@ -111,11 +115,12 @@ class PairCSPH : public Pair {
   // bit 2 = density rate with the Riemann u* (fix csph density riemann) instead of the pair mean,
   // bit 3 = 2-D (z is zero for every atom of a 2-D run: no z terms),
   // bit 4 = order 1 with the step's pairs stored (summation density),
-  // bit 5 = per-pair virial tally (newton off, pair_modify nofdotr, walls, per-atom stress)
-  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8, F_PAIRS = 16, F_VIRIAL = 32 };
+  // bit 5 = per-pair virial tally (newton off, pair_modify nofdotr, walls, per-atom stress),
+  // bit 6 = gradients(): grad rho as well (reconstruction for hllc, exact)
+  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8, F_PAIRS = 16, F_VIRIAL = 32, F_GRHO = 64 };
   template <int RECON, int SOLVER, int KERNEL, int FLAGS> void eval();
   template <int KERNEL> void density_sum();
-  template <int KERNEL, int FLAGS> void gradients();
+  template <int FLAGS> void gradients();
   template <int HVAR>
   inline bool pair_kernel(int i, int j, int itype, int jtype, double rsq, double &hi,
                           double &gn) const
