@@ -94,12 +94,17 @@ def cost(meth, dim, n, support, steps, nprocs=1):
     import re
     loops = re.findall(r"Loop time of\s+(\S+)\s+on\s+(\d+)\s+procs\s+for\s+(\d+)\s+steps\s+with\s+(\d+)\s+atoms", res.stdout)
     wall, _, nsteps, natoms = float(loops[-1][0]), loops[-1][1], int(loops[-1][2]), int(loops[-1][3])
+    # CPU time of the loop (LAMMPS's "% CPU use" of the same run): on a shared machine the
+    # wall time also counts the time slices other jobs took
+    cpu_use = re.findall(r"^\s*([\d.]+)% CPU use with", res.stdout, re.M)
+    cpu = wall * float(cpu_use[-1]) / 100.0 if cpu_use else wall
     mem = loop_stats(res.stdout)[4]
     pairs = neighbours(res.stdout)
     builds = re.findall(r"Neighbor list builds = (\d+)", res.stdout)
     shutil.rmtree(folder, ignore_errors=True)
     return {"method": meth, "dim": dim, "support": support, "particles": natoms, "steps": nsteps,
             "nprocs": nprocs, "wall_s": wall, "us_per_particle_step": 1e6 * wall / (natoms * nsteps),
+            "cpu_s": cpu, "us_cpu_per_particle_step": 1e6 * cpu / (natoms * nsteps),
             "pairs": pairs, "pairs_per_s": pairs * nsteps / wall if wall > 0 else 0.0,
             "memory_mb_per_rank": mem, "neighbor_builds": int(builds[-1]) if builds else -1,
             "load_avg": load}
@@ -109,6 +114,7 @@ def best(runs):
     """The fastest of repeated runs (the machine is shared), with the spread of all of them."""
     r = dict(min(runs, key=lambda q: q["wall_s"]))
     r["us_all"] = [q["us_per_particle_step"] for q in runs]
+    r["us_cpu_best"] = min(q.get("us_cpu_per_particle_step", q["us_per_particle_step"]) for q in runs)
     r["wall_all"] = [q["wall_s"] for q in runs]
     return r
 
@@ -172,7 +178,8 @@ def main():
                     r = best(runs[meth])
                     rows.append(r)
                     print(f"[perf] {dim}-D support {support} {meth:24s} {r['us_per_particle_step']:.3f} "
-                          f"us/particle-step  {r['pairs_per_s']:.3g} pairs/s", flush=True)
+                          f"us/particle-step (CPU {r['us_cpu_best']:.3f})  {r['pairs_per_s']:.3g} pairs/s",
+                          flush=True)
         for meth in a.methods:  # memory per particle: slope between 12^3 and 24^3
             try:
                 small = cost(meth, 3, 12, 4.0, 5)
@@ -236,15 +243,21 @@ def main():
           "`neighbor 0.25*support bin` and `neigh_modify every 1 delay 0 check yes` for all methods "
           "(the gas is at rest, so no list is rebuilt in the measured steps: the column 'builds'); "
           "LAMMPS SPH and CSPH both use half lists with newton on.", "",
-          "| dim | support (spacings) | method | particles | us/particle-step | spread | ratio to LAMMPS SPH | pairs/s | builds | load |",
-          "|---|---|---|---|---|---|---|---|---|---|"]
+          "Time is given twice: the wall time of the loop (fastest run) and its CPU time (LAMMPS's "
+          "'% CPU use' of each run, fastest), which does not count the time slices other jobs take "
+          "on this shared machine; the ratios are given for both.", "",
+          "| dim | support (spacings) | method | particles | us/particle-step (wall) | spread | ratio to LAMMPS SPH (wall) | us/particle-step (CPU) | ratio (CPU) | pairs/s | builds | load |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         base = next((b for b in rows if b["method"] == "lammps-sph" and b["dim"] == r["dim"]
                      and b["support"] == r["support"]), None)
         ratio = r["us_per_particle_step"] / base["us_per_particle_step"] if base else float("nan")
         allus = r.get("us_all", [r["us_per_particle_step"]])
+        cpu = r.get("us_cpu_best", float("nan"))
+        rcpu = cpu / base.get("us_cpu_best", float("nan")) if base else float("nan")
         md.append(f"| {r['dim']} | {r['support']} | {r['method']} | {r['particles']} | "
                   f"{r['us_per_particle_step']:.3f} | {min(allus):.3f}-{max(allus):.3f} | {ratio:.2f} | "
+                  f"{cpu:.3f} | {rcpu:.2f} | "
                   f"{r['pairs_per_s']:.3g} | {r.get('neighbor_builds', '')} | {r.get('load_avg', float('nan')):.1f} |")
     md += ["", "## Memory per particle (slope of LAMMPS per-rank memory, 12^3 -> 24^3, support 4)", "",
            "| method | bytes/particle |", "|---|---|"]

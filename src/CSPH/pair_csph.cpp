@@ -303,10 +303,16 @@ void PairCSPH::compute(int eflag, int vflag)
   if (kernel == WENDLAND_C4) CSPH_G(FN, WENDLAND_C4); \
   if (kernel == CUBIC) CSPH_G(FN, CUBIC);
   if (hub->summation()) {
-    CSPH_GK(collect_pairs);
-    if (kernel == WENDLAND_C2) density_sum<WENDLAND_C2>();
-    if (kernel == WENDLAND_C4) density_sum<WENDLAND_C4>();
-    if (kernel == CUBIC) density_sum<CUBIC>();
+    // fixed h (summation forbids h adaptive): fl is 0 or F_2D
+    if (kernel == WENDLAND_C2) density_start<WENDLAND_C2>();
+    if (kernel == WENDLAND_C4) density_start<WENDLAND_C4>();
+    if (kernel == CUBIC) density_start<CUBIC>();
+#define CSPH_S(K) (fl == F_2D ? collect_pairs<K, F_2D, 2>() : collect_pairs<K, 0, 2>())
+    if (kernel == WENDLAND_C2) CSPH_S(WENDLAND_C2);
+    if (kernel == WENDLAND_C4) CSPH_S(WENDLAND_C4);
+    if (kernel == CUBIC) CSPH_S(CUBIC);
+#undef CSPH_S
+    density_finish();
   }
 
   grow_grad();
@@ -368,17 +374,17 @@ void PairCSPH::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   density by summation, then P, c from the hub and the state to ghosts
+   density by summation: the self terms here, the pair terms while the range scan collects
+   the pairs (gather, OUT = 2), then density_finish: P, c from the hub and the state to ghosts
 ------------------------------------------------------------------------- */
 
-template <int KERNEL> void PairCSPH::density_sum()
+template <int KERNEL> void PairCSPH::density_start()
 {
   const int *type = atom->type;
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  const int newton = force->newton_pair;
   double *rho = hub->rho_eval();
   const double f0 = Kernel<KERNEL>::f(0.0);
 
@@ -387,24 +393,13 @@ template <int KERNEL> void PairCSPH::density_sum()
     const int t = type[i];
     rho[i] = (rmass ? rmass[i] : mass[t]) * wnorm[t][t] * f0;
   }
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int itype = type[i];
-    const double mi = rmass ? rmass[i] : mass[itype];
-    const int *jl = pair_j.data() + pair_off[ii];
-    const double *pg = pair_geom.data() + pgs * pair_off[ii];
-    const int n = pair_off[ii + 1] - pair_off[ii];
-    double rhoi = 0.0;
-    for (int k = 0; k < n; k++) {
-      const int j = jl[k];
-      const int jtype = type[j];
-      const double w = wnorm[itype][jtype] * Kernel<KERNEL>::f(pg[pgs * k + PG_R] * hinv[itype][jtype]);
-      rhoi += (rmass ? rmass[j] : mass[jtype]) * w;
-      if (newton || j < nlocal) rho[j] += mi * w;
-    }
-    rho[i] += rhoi;
-  }
-  if (newton) {
+}
+
+void PairCSPH::density_finish()
+{
+  const int nlocal = atom->nlocal;
+  double *rho = hub->rho_eval();
+  if (force->newton_pair) {
     comm_mode = COMM_RHO;
     comm->reverse_comm(this, 1);
   }
@@ -416,7 +411,8 @@ template <int KERNEL> void PairCSPH::density_sum()
 
 /* ----------------------------------------------------------------------
    the in-range neighbours of i with their geometry; returns their number. OUT = 0: into the
-   nb arrays (j, dx dy dz r 1/r G); OUT = 1: j into oj, (r, G, e) into og (stride pgs).
+   nb arrays (j, dx dy dz r 1/r G); OUT = 1: j into oj, (r, G, e) into og (stride pgs);
+   OUT = 2: as 1, and the pair terms of the summation density into rho_eval (fixed h).
    The scan stores every entry and advances only on the in-range ones (no branch on data);
    list order is kept, so sums come out as with a plain loop over the list. oj needs room
    for all numneigh[i] entries.
@@ -466,9 +462,17 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
     scan(std::true_type());
   else
     scan(std::false_type());
-  // geometry and kernel gradient of the pairs in range
+  // geometry and kernel gradient of the pairs in range (OUT = 2: and the summation density,
+  // in the order of density_start's former pair loop, so the sums are the same)
   const double *hinv_i = hinv[itype];
   const double *gnorm_i = gnorm[itype];
+  const double *wnorm_i = wnorm[itype];
+  const double *rmass = atom->rmass, *mass = atom->mass;
+  double *rho = OUT == 2 ? hub->rho_eval() : nullptr;
+  const double mi = OUT == 2 ? (rmass ? rmass[i] : mass[itype]) : 0.0;
+  const bool scatter = force->newton_pair != 0;
+  const int nlocal = atom->nlocal;
+  double rhoi = 0.0;
   for (int k = 0; k < n; k++) {
     const int j = bj[k];
     const double r = std::sqrt(br[k]);
@@ -493,6 +497,12 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
       g[PG_EX] = dx * rinv;
       g[PG_EY] = dy * rinv;
       if constexpr (D3) g[PG_EZ] = dz * rinv;
+      if constexpr (OUT == 2) {
+        const int jtype = uniform ? itype : type[j];
+        const double w = wnorm_i[jtype] * Kernel<KERNEL>::f(r * hi);
+        rhoi += (rmass ? rmass[j] : mass[type[j]]) * w;
+        if (scatter || j < nlocal) rho[j] += mi * w;
+      }
     } else {
       bdx[k] = dx;
       bdy[k] = dy;
@@ -502,6 +512,7 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
       bg[k] = G;
     }
   }
+  if constexpr (OUT == 2) rho[i] += rhoi;
   return n;
 }
 
@@ -510,7 +521,7 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
    [pair_off[ii], pair_off[ii+1]) of pair_j and pair_geom
 ------------------------------------------------------------------------- */
 
-template <int KERNEL, int FLAGS> void PairCSPH::collect_pairs()
+template <int KERNEL, int FLAGS, int OUT> void PairCSPH::collect_pairs()
 {
   constexpr bool D3 = (FLAGS & F_2D) == 0;
   constexpr int S = D3 ? 5 : 4;
@@ -528,7 +539,7 @@ template <int KERNEL, int FLAGS> void PairCSPH::collect_pairs()
       pair_j.resize(grow);
       pair_geom.resize(S * grow);
     }
-    off += gather<KERNEL, FLAGS, 1>(i, pair_j.data() + off, pair_geom.data() + S * off);
+    off += gather<KERNEL, FLAGS, OUT>(i, pair_j.data() + off, pair_geom.data() + S * off);
   }
   pair_off[list->inum] = off;
 }

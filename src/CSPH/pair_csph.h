@@ -82,7 +82,7 @@ class PairCSPH : public Pair {
   std::vector<char> type_uniform;    // per type: one cut-off and h for all its pairs
   double *nbd;
   template <int KERNEL, int FLAGS, int OUT> int gather(int i, int *oj, double *og);
-  template <int KERNEL, int FLAGS> void collect_pairs();
+  template <int KERNEL, int FLAGS, int OUT = 1> void collect_pairs();
   // order 2 or summation density: the pairs in range of list entry ii are
   // [pair_off[ii], pair_off[ii+1]) of pair_j, with r, G and the unit vector e = (x_j - x_i)/r
   // in pair_geom, pgs values per pair (5 in 3-D, 4 in 2-D: no e_z) (collect_pairs)
@@ -119,7 +119,8 @@ class PairCSPH : public Pair {
   // bit 6 = gradients(): grad rho as well (reconstruction for hllc, exact)
   enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8, F_PAIRS = 16, F_VIRIAL = 32, F_GRHO = 64 };
   template <int RECON, int SOLVER, int KERNEL, int FLAGS> void eval();
-  template <int KERNEL> void density_sum();
+  template <int KERNEL> void density_start();
+  void density_finish();
   template <int FLAGS> void gradients();
   template <int HVAR>
   inline bool pair_kernel(int i, int j, int itype, int jtype, double rsq, double &hi,
