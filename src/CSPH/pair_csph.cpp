@@ -533,9 +533,14 @@ template <int KERNEL, int FLAGS, int OUT> void PairCSPH::collect_pairs()
     const int jnum = list->numneigh[i];
     pair_off[ii] = off;
     if ((bigint) pair_j.size() < off + jnum) {
-      // projected from the pairs per particle so far, with 10 % to spare
-      const bigint grow =
-          (bigint) (1.1 * (double) (off + jnum) * list->inum / (ii + 1)) + jnum + 1024;
+      // room for this entry's candidates; from the second entry on, projected from the pairs
+      // in range per particle so far, with 10 % to spare (the list's skin entries are not kept)
+      bigint grow = off + jnum + 1024;
+      if (ii > 0)
+        grow = MAX(grow, (bigint) (1.1 * (double) off / ii * list->inum) + jnum + 1024);
+      // reserve first: a resize beyond the capacity would double it
+      pair_j.reserve(grow);
+      pair_geom.reserve(S * grow);
       pair_j.resize(grow);
       pair_geom.resize(S * grow);
     }
