@@ -51,7 +51,7 @@ static const char *const LIMITER_NAMES[] = {"none", "minmod", "vanleer"};
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
     comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), ngrad(ngrad_of(true, true)), grad(nullptr), pk(nullptr),
-    rates(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), pgs(5), hatom(nullptr), eta(0.0),
+    rates(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), hatom(nullptr), eta(0.0),
     knorm(0.0), dimension(3)
 {
   restartinfo = 1;
@@ -307,11 +307,11 @@ void PairCSPH::compute(int eflag, int vflag)
     if (kernel == WENDLAND_C2) density_start<WENDLAND_C2>();
     if (kernel == WENDLAND_C4) density_start<WENDLAND_C4>();
     if (kernel == CUBIC) density_start<CUBIC>();
-#define CSPH_S(K) (fl == F_2D ? collect_pairs<K, F_2D, 2>() : collect_pairs<K, 0, 2>())
-    if (kernel == WENDLAND_C2) CSPH_S(WENDLAND_C2);
-    if (kernel == WENDLAND_C4) CSPH_S(WENDLAND_C4);
-    if (kernel == CUBIC) CSPH_S(CUBIC);
-#undef CSPH_S
+#define CSPH_SUM(K) (fl == F_2D ? collect_pairs<K, F_2D, 2>() : collect_pairs<K, 0, 2>())
+    if (kernel == WENDLAND_C2) CSPH_SUM(WENDLAND_C2);
+    if (kernel == WENDLAND_C4) CSPH_SUM(WENDLAND_C4);
+    if (kernel == CUBIC) CSPH_SUM(CUBIC);
+#undef CSPH_SUM
     density_finish();
   }
 
@@ -411,7 +411,7 @@ void PairCSPH::density_finish()
 
 /* ----------------------------------------------------------------------
    the in-range neighbours of i with their geometry; returns their number. OUT = 0: into the
-   nb arrays (j, dx dy dz r 1/r G); OUT = 1: j into oj, (r, G, e) into og (stride pgs);
+   nb arrays (j, dx dy dz r 1/r G); OUT = 1: j into oj, (r, G, e) into og (5 per pair, 4 in 2-D);
    OUT = 2: as 1, and the pair terms of the summation density into rho_eval (fixed h).
    The scan stores every entry and advances only on the in-range ones (no branch on data);
    list order is kept, so sums come out as with a plain loop over the list. oj needs room
@@ -476,7 +476,7 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
   for (int k = 0; k < n; k++) {
     const int j = bj[k];
     const double r = std::sqrt(br[k]);
-    double hi, gn;
+    double hi, gn, wn = 0.0;    // wn: the kernel's normalisation (OUT = 2, fixed h)
     if (HVAR) {
       hi = 1.0 / bh[k];
       gn = knorm * hi * hi * hi;
@@ -485,6 +485,7 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
       const int jtype = uniform ? itype : type[j];
       hi = hinv_i[jtype];
       gn = gnorm_i[jtype];
+      if (OUT == 2) wn = wnorm_i[jtype];
     }
     const double dx = x0[3 * j] - xi, dy = x0[3 * j + 1] - yi;
     const double dz = D3 ? x0[3 * j + 2] - zi : 0.0;
@@ -498,8 +499,7 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
       g[PG_EY] = dy * rinv;
       if constexpr (D3) g[PG_EZ] = dz * rinv;
       if constexpr (OUT == 2) {
-        const int jtype = uniform ? itype : type[j];
-        const double w = wnorm_i[jtype] * Kernel<KERNEL>::f(r * hi);
+        const double w = wn * Kernel<KERNEL>::f(r * hi);
         rhoi += (rmass ? rmass[j] : mass[type[j]]) * w;
         if (scatter || j < nlocal) rho[j] += mi * w;
       }
@@ -525,7 +525,6 @@ template <int KERNEL, int FLAGS, int OUT> void PairCSPH::collect_pairs()
 {
   constexpr bool D3 = (FLAGS & F_2D) == 0;
   constexpr int S = D3 ? 5 : 4;
-  pgs = S;
   pair_off.resize(list->inum + 1);
   bigint off = 0;
   for (int ii = 0; ii < list->inum; ii++) {
@@ -680,7 +679,8 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     const double mi = qi[PM];
     const double *gi = RECON != FIRST ? gf + NG * i : nullptr;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
-    // order 2: the pairs in range and (r, G, e) as the gradient pass found them
+    // stored pairs (order 2, summation density): the pairs in range and (r, G, e) as
+    // collect_pairs found them
     int n;
     const int *jl = bj;
     const double *pg = nullptr;
@@ -805,7 +805,6 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       const double mj = qj[PM];
       const double w = 2.0 * G * rhoinvi * qj[PRINV];
       const double fp = w * mi * mj * ps;
-      // f_i = (x_i - x_j) fp/r
       // f_i = -fp e: the virial of the pair with d = x_i - x_j = -r e
       if constexpr ((FLAGS & F_VIRIAL) != 0)
         ev_tally(i, j, nlocal, newton, 0.0, 0.0, fp / r, -r * ex, -r * ey, -r * ez);

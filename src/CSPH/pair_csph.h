@@ -85,9 +85,8 @@ class PairCSPH : public Pair {
   template <int KERNEL, int FLAGS, int OUT = 1> void collect_pairs();
   // order 2 or summation density: the pairs in range of list entry ii are
   // [pair_off[ii], pair_off[ii+1]) of pair_j, with r, G and the unit vector e = (x_j - x_i)/r
-  // in pair_geom, pgs values per pair (5 in 3-D, 4 in 2-D: no e_z) (collect_pairs)
+  // in pair_geom, 5 values per pair (4 in 2-D: no e_z) (collect_pairs)
   enum { PG_R = 0, PG_G, PG_EX, PG_EY, PG_EZ };
-  int pgs;
   std::vector<bigint> pair_off;
   std::vector<int> pair_j;
   std::vector<double> pair_geom;
