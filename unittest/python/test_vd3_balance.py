@@ -5,7 +5,8 @@ import pytest
 
 from csph_vd3.vd3_static import BUNCHED_2D_8, LJ_SOLID, LJ_WALLS_2D, balanced_run
 from vd3_inputs import (BUNCHED_4, LJ_2D, LJ_MELT, SPH_THERMO, SPH_TUBE, THERMO,
-                        assert_same_thermo, bunched, eam_input, read_tags, tag_dump)
+                        assert_rebalanced_like_brick, assert_same_thermo, bunched, eam_input,
+                        read_tags, tag_dump)
 
 def _history(res):
     return [(int(r["Step"]), r["f_b"]) for r in res.thermo[-1]]
@@ -63,18 +64,7 @@ CASES = {
 @pytest.mark.parametrize("name", list(CASES))
 def test_rebalancing_keeps_thermo(run, tmp_path, name):
     base, install, fix, thermo, rtol = CASES[name]
-    base = base or eam_input()
-    steps = thermo + "thermo 100\nrun 1000\n"
-    ref = run(base + steps, nprocs=4, cwd=tmp_path / "brick")
-    assert ref.ok, ref.stdout[-2000:]
-    res = run(base + install + "\n" + fix + "\n" + tag_dump(250) + steps, nprocs=4,
-              cwd=tmp_path / "vd3")
-    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
-    assert_same_thermo(res.thermo[-1], ref.thermo[-1], rtol,
-                       columns=[c for c in res.thermo[-1][0] if c not in ("Step", "Atoms")])
-    n = int(ref.thermo[-1][0]["Atoms"])
-    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
-        assert snap == list(range(1, n + 1))
+    assert_rebalanced_like_brick(run, tmp_path, base or eam_input(), install, fix, thermo, rtol)
 
 
 @pytest.mark.parametrize("nprocs", [4, 8])

@@ -142,6 +142,21 @@ def _ghosts(res):
     return float(w[1]), float(w[3]), float(w[5])    # ave, max, min
 
 
+def _quadrant_runs(run, tmp_path, options):
+    """The 2-d lattice shifted off the faces, 4 ranks, run 0 + 50 steps: under comm brick on a
+    2 x 2 grid, and under vd3 with the quadrant generators and `options`; (ref, res)."""
+    base = LJ_2D.replace("lattice sq2 0.8442", "lattice sq2 0.8442 origin 0.25 0.25 0")
+    steps = THERMO + "thermo 10\nrun 0\nrun 50\n"
+    ref = run("processors 2 2 1\n" + base + steps, nprocs=4, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:]
+    (tmp_path / "vd3").mkdir()
+    (tmp_path / "vd3" / "gens.txt").write_text(_quadrants(0.0))
+    res = run(base + f"vd3 init file gens.txt {options}\n" + steps, nprocs=4,
+              cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    return ref, res
+
+
 @pytest.mark.parametrize("chamfer", ["no", "yes"])
 def test_chamfered_ghost_zone(run, tmp_path, chamfer):
     # four square cells (quadrants) on 4 ranks, atoms off the faces: brick's square-cornered
@@ -149,15 +164,7 @@ def test_chamfered_ghost_zone(run, tmp_path, chamfer):
     # really within the ghost cutoff; the thermo is brick's either way
     square, cut45, round_, n = _zone_counts(2.8)
     assert round_ <= cut45 < square
-    base = LJ_2D.replace("lattice sq2 0.8442", "lattice sq2 0.8442 origin 0.25 0.25 0")
-    steps = THERMO + "thermo 10\nrun 0\nrun 50\n"
-    ref = run("processors 2 2 1\n" + base + steps, nprocs=4, cwd=tmp_path / "brick")
-    assert ref.ok, ref.stdout[-2000:]
-    (tmp_path / "vd3").mkdir()
-    (tmp_path / "vd3" / "gens.txt").write_text(_quadrants(0.0))
-    res = run(base + f"vd3 init file gens.txt chamfer {chamfer}\n" + steps, nprocs=4,
-              cwd=tmp_path / "vd3")
-    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    ref, res = _quadrant_runs(run, tmp_path, f"chamfer {chamfer}")
     assert _ghosts(ref) == (square, square, square)
     assert _ghosts(res) == ((cut45,) * 3 if chamfer == "yes" else (square,) * 3)
     assert int(res.thermo[0][0]["Atoms"]) == n
@@ -173,15 +180,7 @@ def test_zone_atoms_ghost_count(run, tmp_path):
     cell, _, _, n = _zone_counts(2.8)
     _, tight, round_, _ = _zone_counts(2.8, inset=0.25 * a)
     assert round_ <= tight < cell
-    base = LJ_2D.replace("lattice sq2 0.8442", "lattice sq2 0.8442 origin 0.25 0.25 0")
-    steps = THERMO + "thermo 10\nrun 0\nrun 50\n"
-    ref = run("processors 2 2 1\n" + base + steps, nprocs=4, cwd=tmp_path / "brick")
-    assert ref.ok, ref.stdout[-2000:]
-    (tmp_path / "vd3").mkdir()
-    (tmp_path / "vd3" / "gens.txt").write_text(_quadrants(0.0))
-    res = run(base + "vd3 init file gens.txt zone atoms\n" + steps, nprocs=4,
-              cwd=tmp_path / "vd3")
-    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    ref, res = _quadrant_runs(run, tmp_path, "zone atoms")
     ave, mx, mn = _ghosts(res)
     assert ave == mx == mn
     assert _needed(2.8) <= ave <= tight, (ave, tight)
@@ -227,15 +226,5 @@ def test_zone_refused(run, tmp_path):
 def test_zone_atoms_3d_walls_power_keep_thermo(run, tmp_path, install, fix):
     # 3-d melt: cells ending at the periodic faces, and power cells, with the ghost zones
     # around the atoms: thermo of brick over 1000 steps, every atom once
-    from vd3_inputs import LJ_MELT
-    steps = THERMO + "thermo 100\nrun 1000\n"
-    ref = run(LJ_MELT + steps, nprocs=4, cwd=tmp_path / "brick")
-    assert ref.ok, ref.stdout[-2000:]
-    res = run(LJ_MELT + install + "\n" + fix + "\n" + tag_dump(250) + steps, nprocs=4,
-              cwd=tmp_path / "vd3")
-    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
-    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-8,
-                       columns=[c for c in res.thermo[-1][0] if c not in ("Step", "Atoms")])
-    n = int(ref.thermo[-1][0]["Atoms"])
-    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
-        assert snap == list(range(1, n + 1))
+    from vd3_inputs import LJ_MELT, assert_rebalanced_like_brick
+    assert_rebalanced_like_brick(run, tmp_path, LJ_MELT, install, fix)

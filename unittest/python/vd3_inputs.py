@@ -121,6 +121,24 @@ thermo_modify format float %20.15g norm no
 # four generators bunched in one corner of the box (cells far from balanced)
 
 
+def assert_rebalanced_like_brick(run, tmp_path, base, install, fix, thermo=THERMO, rtol=1e-8,
+                                 nprocs=4):
+    """`base` for 1000 steps under comm brick and under `install` + `fix` (vd3 with
+    rebalancing) on nprocs ranks: every thermo column but Step and Atoms agrees to rtol, and
+    every atom is owned exactly once at each tag dump."""
+    steps = thermo + "thermo 100\nrun 1000\n"
+    ref = run(base + steps, nprocs=nprocs, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:]
+    res = run(base + install + "\n" + fix + "\n" + tag_dump(250) + steps, nprocs=nprocs,
+              cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], rtol,
+                       columns=[c for c in res.thermo[-1][0] if c not in ("Step", "Atoms")])
+    n = int(ref.thermo[-1][0]["Atoms"])
+    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
+        assert snap == list(range(1, n + 1))
+
+
 def bunched(n, lo=0.5, spread=1.5, seed=1):
     """n generator lines in [lo, lo+spread]^3 (deterministic)."""
     import random
