@@ -15,9 +15,13 @@
 #include "irregular.h"
 #include "kspace.h"
 #include "modify.h"
+#include "nbin.h"
+#include "neigh_list.h"
+#include "npair.h"
 #include "pair.h"
 #include "compute.h"
 #include "neighbor.h"
+#include "universe.h"
 #include "update.h"
 
 #include <algorithm>
@@ -39,6 +43,8 @@ CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
   natoms_seen = -1;
   maxtag_seen = 0;
   warned_origin = 0;
+  nplaced = 0;
+  warned_bins = 0;
   prevlayout = oldcomm->layout;
   if (auto *old = dynamic_cast<CommVD3 *>(oldcomm)) prevlayout = old->prevlayout;
   layout = Comm::LAYOUT_TILED;
@@ -744,6 +750,8 @@ void CommVD3::borders()
   smaxone = smaxall = rmaxone = rmaxall = 0;
   if (zoneatoms) tight_zones();
   std::vector<double> moved;
+  bin_grids();
+  if ((int) fixes.size() < nswap) fixes.resize(nswap);
 
   // send lists for every swap first: all ghosts come from owned atoms
   for (int s = 0; s < nswap; s++) {
@@ -783,6 +791,10 @@ void CommVD3::borders()
         }
       }
       sendnum[s][m] = ncount;
+      if ((int) fixes[s].size() < nsendproc[s]) fixes[s].resize(nsendproc[s]);
+      fixes[s][m].clear();
+      if (!grids.empty() && pbc_flag[s][m])
+        place_ghosts(sendlist[s][m], ncount, pbc[s][m], fixes[s][m]);
       smaxone = std::max(smaxone, ncount);
       nall += ncount;
     }
@@ -793,14 +805,21 @@ void CommVD3::borders()
     const int nsend = nsendproc[s] - sendself[s];
     const int nrecv = nrecvproc[s] - sendself[s];
 
+    // counts: ghosts and bin corrections of every link
+    cntrecv.resize(2 * nrecvproc[s] + 2);
+    cntsend.resize(2 * nsendproc[s] + 2);
     if (recvother[s])
       for (int m = 0; m < nrecv; m++)
-        MPI_Irecv(&recvnum[s][m], 1, MPI_INT, recvproc[s][m], 0, world, &requests[m]);
+        MPI_Irecv(&cntrecv[2 * m], 2, MPI_INT, recvproc[s][m], 0, world, &requests[m]);
     if (sendother[s])
-      for (int m = 0; m < nsend; m++)
-        MPI_Send(&sendnum[s][m], 1, MPI_INT, sendproc[s][m], 0, world);
-    if (sendself[s]) recvnum[s][nrecv] = sendnum[s][nsend];
+      for (int m = 0; m < nsend; m++) {
+        cntsend[2 * m] = sendnum[s][m];
+        cntsend[2 * m + 1] = fixes[s][m].size() / 2;
+        MPI_Send(&cntsend[2 * m], 2, MPI_INT, sendproc[s][m], 0, world);
+      }
     if (recvother[s]) MPI_Waitall(nrecv, requests, MPI_STATUS_IGNORE);
+    for (int m = 0; m < nrecv; m++) recvnum[s][m] = cntrecv[2 * m];
+    if (sendself[s]) recvnum[s][nrecv] = sendnum[s][nsend];
 
     for (int m = 0; m < nsendproc[s]; m++) {
       size_reverse_recv[s][m] = sendnum[s][m] * size_reverse;
@@ -825,6 +844,14 @@ void CommVD3::borders()
       for (int m = 0; m < nrecv; m++)
         MPI_Irecv(&buf_recv[size_border * forward_recv_offset[s][m]], recvnum[s][m] * size_border,
                   MPI_DOUBLE, recvproc[s][m], 0, world, &requests[m]);
+    int nfixrecv = 0;
+    for (int m = 0; m < nrecv; m++) nfixrecv += cntrecv[2 * m + 1];
+    fixrecv.resize(2 * nfixrecv);
+    fixreq.assign(nrecv, MPI_REQUEST_NULL);
+    for (int m = 0, off = 0; m < nrecv; off += 2 * cntrecv[2 * m + 1], m++)
+      if (cntrecv[2 * m + 1])
+        MPI_Irecv(&fixrecv[off], 2 * cntrecv[2 * m + 1], MPI_DOUBLE, recvproc[s][m], 1, world,
+                  &fixreq[m]);
     if (sendother[s])
       for (int m = 0; m < nsend; m++) {
         const int n = ghost_velocity
@@ -833,6 +860,8 @@ void CommVD3::borders()
             : avec->pack_border(sendnum[s][m], sendlist[s][m], buf_send, pbc_flag[s][m],
                                 pbc[s][m]);
         MPI_Send(buf_send, n, MPI_DOUBLE, sendproc[s][m], 0, world);
+        if (!fixes[s][m].empty())
+          MPI_Send(fixes[s][m].data(), fixes[s][m].size(), MPI_DOUBLE, sendproc[s][m], 1, world);
       }
     if (sendself[s]) {
       if (ghost_velocity) {
@@ -844,6 +873,7 @@ void CommVD3::borders()
                           pbc[s][nsend]);
         avec->unpack_border(recvnum[s][nrecv], firstrecv[s][nrecv], buf_send);
       }
+      apply_fixes(firstrecv[s][nrecv], fixes[s][nsend].data(), fixes[s][nsend].size() / 2);
     }
     if (recvother[s])
       for (int i = 0; i < nrecv; i++) {
@@ -856,6 +886,11 @@ void CommVD3::borders()
           avec->unpack_border(recvnum[s][m], firstrecv[s][m],
                               &buf_recv[size_border * forward_recv_offset[s][m]]);
       }
+    if (nfixrecv) {
+      MPI_Waitall(nrecv, fixreq.data(), MPI_STATUSES_IGNORE);
+      for (int m = 0, off = 0; m < nrecv; off += 2 * cntrecv[2 * m + 1], m++)
+        apply_fixes(firstrecv[s][m], &fixrecv[off], cntrecv[2 * m + 1]);
+    }
 
     atom->nghost += nall;
   }
@@ -871,6 +906,134 @@ void CommVD3::borders()
   if (max > maxrecv) grow_recv(max);
 
   if (map_style != Atom::MAP_NONE) atom->map_set();
+}
+
+/* ----------------------------------------------------------------------
+   the bin grids of all neighbor lists that bin atoms (NBin::setup_bins() has run before
+   every borders() that a neighbor build follows: Verlet, Min and Respa call it after
+   comm->setup()). The grids span the whole box (Neighbor::bboxlo/hi), so they are the same
+   on every rank.
+------------------------------------------------------------------------- */
+
+void CommVD3::bin_grids()
+{
+  grids.clear();
+  if (neighbor->style == Neighbor::NSQ || neighbor->last_setup_bins < 0 || domain->triclinic)
+    return;
+  std::vector<NBin *> seen;
+  auto add = [&](int nx, int ny, int nz, double ix, double iy, double iz) {
+    BinGrid g;
+    const int n[3] = {nx, ny, nz};
+    const double inv[3] = {ix, iy, iz};
+    for (int k = 0; k < 3; k++) {
+      g.lo[k] = neighbor->bboxlo[k];
+      g.hi[k] = neighbor->bboxhi[k];
+      g.n[k] = n[k];
+      g.inv[k] = inv[k];
+      if (n[k] <= 0) return;
+    }
+    for (const auto &h : grids)
+      if (std::memcmp(&h, &g, sizeof(BinGrid)) == 0) return;
+    grids.push_back(g);
+  };
+  for (int i = 0; i < neighbor->nlist; i++) {
+    NeighList *list = neighbor->lists[i];
+    if (!list || !list->np || !list->np->nb) continue;
+    NBin *nb = list->np->nb;
+    if (std::find(seen.begin(), seen.end(), nb) != seen.end()) continue;
+    seen.push_back(nb);
+    if (neighbor->style == Neighbor::MULTI) {
+      // an atom is binned in the grid of its collection: every grid must agree
+      if (!nb->nbinx_multi) continue;
+      for (int c = 0; c < neighbor->ncollections; c++)
+        add(nb->nbinx_multi[c], nb->nbiny_multi[c], nb->nbinz_multi[c], nb->bininvx_multi[c],
+            nb->bininvy_multi[c], nb->bininvz_multi[c]);
+    } else
+      add(nb->nbinx, nb->nbiny, nb->nbinz, nb->bininvx, nb->bininvy, nb->bininvz);
+  }
+}
+
+// the bin of coordinate y along axis k, as NBin::coord2bin() computes it
+static inline int axis_bin(double y, const double *lo, const double *hi, const double *inv,
+                           const int *n, int k)
+{
+  if (y >= hi[k]) return static_cast<int>((y - hi[k]) * inv[k]) + n[k];
+  if (y >= lo[k]) return std::min(static_cast<int>((y - lo[k]) * inv[k]), n[k] - 1);
+  return static_cast<int>((y - lo[k]) * inv[k]) - 1;
+}
+
+/* ----------------------------------------------------------------------
+   ghosts of owned atoms list[0..n) shifted by shift[] box lengths: NBin::coord2bin() bins
+   x >= boxhi from boxhi and x < boxlo with truncation toward zero, so at a round-off tie
+   (an atom on a bin edge) the shifted coordinate x + kL, as AtomVec::pack_border() computes
+   it, can land one bin off the owner's bin shifted by k bins. The half list with newton on
+   then drops the pair on both ranks (it keeps a pair where the bin offset is "above").
+   For those ghosts, out gets (3 q + k, x') with x' the nearest coordinate, a few ulps away,
+   that every grid bins correctly; the receiver overwrites the ghost's coordinate with it.
+------------------------------------------------------------------------- */
+
+void CommVD3::place_ghosts(const int *list, int n, const int *shift, std::vector<double> &out)
+{
+  double **x = atom->x;
+  for (int k = 0; k < 3; k++) {
+    if (!shift[k] || !domain->periodicity[k]) continue;
+    const double dx = shift[k] * domain->prd[k];
+    for (int q = 0; q < n; q++) {
+      const double y0 = x[list[q]][k], y = y0 + dx;
+      bool ok = true;
+      for (const auto &g : grids)
+        if (axis_bin(y, g.lo, g.hi, g.inv, g.n, k) !=
+            axis_bin(y0, g.lo, g.hi, g.inv, g.n, k) + shift[k] * g.n[k]) {
+          ok = false;
+          break;
+        }
+      if (ok) continue;
+      // step by ulps toward the bin, in one direction for all grids (the bin of a
+      // coordinate never decreases as it grows)
+      double z = y;
+      int dir = 0;
+      bool done = false;
+      for (int step = 0; step < 64; step++) {
+        bool up = false, down = false;
+        for (const auto &g : grids) {
+          const int b = axis_bin(z, g.lo, g.hi, g.inv, g.n, k);
+          const int want = axis_bin(y0, g.lo, g.hi, g.inv, g.n, k) + shift[k] * g.n[k];
+          if (b < want) up = true;
+          if (b > want) down = true;
+        }
+        if (!up && !down) {
+          done = true;
+          break;
+        }
+        const int d = up ? 1 : -1;
+        if ((up && down) || (dir && d != dir)) break;
+        dir = d;
+        z = std::nextafter(z, d > 0 ? HUGE_VAL : -HUGE_VAL);
+      }
+      if (!done) {
+        // two grids with bin edges at the same place, rounded in opposite directions
+        if (!warned_bins)
+          error->universe_warn(FLERR, fmt::format("vd3: a ghost atom at {} along {} could not "
+                                                  "be put in the same neighbor bins as its "
+                                                  "owner in all {} bin grids: pairs may be "
+                                                  "lost", y, "xyz"[k], grids.size()));
+        warned_bins = 1;
+        continue;
+      }
+      out.push_back(3.0 * q + k);
+      out.push_back(z);
+    }
+  }
+}
+
+void CommVD3::apply_fixes(int first, const double *fix, int nfix)
+{
+  double **x = atom->x;
+  for (int i = 0; i < nfix; i++) {
+    const int code = static_cast<int>(fix[2 * i]);
+    x[first + code / 3][code % 3] = fix[2 * i + 1];
+  }
+  nplaced += nfix;
 }
 
 /* ---------------------------------------------------------------------- */

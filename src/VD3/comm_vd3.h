@@ -134,6 +134,24 @@ class CommVD3 : public CommTiled {
   std::vector<int> tightstart;                  // rank -> first plane in tightrecv (-1: none)
   std::vector<MPI_Request> tightreq;
   void tight_zones();
+
+  // neighbor bins: a ghost shifted by k box lengths must land in its owner's bin shifted by
+  // k bin counts (half lists with newton on rely on it); at a round-off tie the sender
+  // computes the coordinate that does, and the receiver overwrites the ghost's with it
+  struct BinGrid {
+    double lo[3], hi[3], inv[3];
+    int n[3];
+  };
+  std::vector<BinGrid> grids;                             // every distinct bin grid in use
+  std::vector<std::vector<std::vector<double>>> fixes;    // swap, send slot -> (3 i + k, x)
+  std::vector<int> cntsend, cntrecv;
+  std::vector<double> fixrecv;
+  std::vector<MPI_Request> fixreq;
+  bigint nplaced;    // ghost coordinates moved onto their bin (cumulative, this rank)
+  int warned_bins;
+  void bin_grids();
+  void place_ghosts(const int *list, int n, const int *shift, std::vector<double> &out);
+  void apply_fixes(int first, const double *fix, int nfix);
 };
 
 }    // namespace LAMMPS_NS

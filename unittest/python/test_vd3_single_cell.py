@@ -1,16 +1,15 @@
-"""Known bug (found 2026-12-15, not fixed): one rank whose single cell is the whole periodic
-box, generator off the box centre, loses pair interactions at setup (2-d LJ: E_pair -2.6004
-instead of brick's -2.6249). A generator at the box centre is right. Strict xfail: this test
-fails as soon as the bug is fixed, so that the mark is removed then."""
-import pytest
+"""One rank whose single cell is the whole periodic box (2-d LJ, sq2 lattice at the origin).
 
+With the generator g just below the box centre its home image is g + L: the atoms are stored
+in [g + L/2, g + 3L/2), those at x = 0 at L, and their ghosts at 2L. LAMMPS bins 2L one bin low
+(L * bininv rounds below nbin) and the half list with newton on lost those pairs (issue #4,
+E_pair -2.6004 instead of brick's -2.6249) until comm vd3 placed ghosts on their owner's bin
+(CommVD3::place_ghosts). test_vd3_bins.py covers more decks and rank counts."""
 from vd3_inputs import LJ_2D, THERMO, assert_same_thermo
 
 L = 20 * (2 / 0.8442) ** 0.5
 
 
-@pytest.mark.xfail(strict=True, reason="single periodic cell with an off-centre generator "
-                   "loses ghosts (see module docstring)")
 def test_single_cell_off_centre_generator_matches_brick(run, tmp_path):
     steps = THERMO + "thermo 10\nrun 0\n"
     ref = run(LJ_2D + steps, nprocs=1, cwd=tmp_path / "brick")
