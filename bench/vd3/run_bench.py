@@ -18,7 +18,7 @@ from csph_vd3.runner import run_lammps
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "results"
 METHODS = ["brick", "rcb", "rcbtime", "vd3flow", "vd3bal", "vd3flowwall", "vd3balwall", "vd3iter",
-           "vd3tol", "vd3compact", "vd3compactwall", "vd3shapecell", "vd3shape"]
+           "vd3tol", "vd3compact", "vd3compactwall", "vd3shapecell", "vd3shape", "vd3grid"]
 LABEL = {"brick": "brick (static)", "rcb": "tiled + balance rcb (neigh)",
          "rcbtime": "tiled + balance rcb (time)", "vd3flow": "VD3 sigma=0 (flow only)",
          "vd3bal": "VD3 sigma=0.7 (count)", "vd3flowwall": "VD3 images no, sigma=0",
@@ -28,8 +28,9 @@ LABEL = {"brick": "brick (static)", "rcb": "tiled + balance rcb (neigh)",
          "vd3compact": "VD3 as above + compact 0.15",
          "vd3compactwall": "VD3 images no, as above + compact 0.15",
          "vd3shapecell": "VD3 compact + faces area + lloyd 20 (zone cell)",
-         "vd3shape": "VD3 recommended: compact + faces area + lloyd 20, vd3 zone atoms"}
-TARGET = "vd3shape"    # the one setting checked against rcb (neigh) in both problems
+         "vd3shape": "VD3 compact + faces area + lloyd 20, vd3 zone atoms (trial loads from atoms)",
+         "vd3grid": "VD3 recommended: as above, trial loads from a load grid (grid 16)"}
+TARGET = "vd3grid"    # the one setting checked against rcb (neigh) in both problems
 STEADY = 6    # 'after the start': intervals of 100 steps from step 600 on
 PROBLEMS = ["expand", "blast"]
 
@@ -111,7 +112,7 @@ def one(problem, method, nprocs, nchunk, chunk, dump, tmp):
     return rec
 
 
-PLOT = ["brick", "rcb", "vd3flow", "vd3compact", "vd3compactwall", "vd3shape"]
+PLOT = ["brick", "rcb", "vd3flow", "vd3compact", "vd3shape", "vd3grid"]
 PICTURE_STEPS = [0, 1000, 2000, 3000]
 
 
@@ -128,9 +129,10 @@ def pictures(problem, tmp):
     deck = (HERE / "in.vd3_bench").read_text()
     deck = deck.replace('"dump d all custom ${dumpevery} owners.dump id c_p"',
                         '"dump d all custom ${dumpevery} owners.dump id x y c_p"')
-    deck = deck.replace("compact 0.15 faces area lloyd 20\"\nif \"${method} == brick\"",
-                        "compact 0.15 faces area lloyd 20 cells cells.txt\"\n"
+    deck = deck.replace("lloyd 20 grid ${grid}\"\nif \"${method} == brick\"",
+                        "lloyd 20 grid ${grid} cells cells.txt\"\n"
                         "if \"${method} == brick\"")
+    assert "cells cells.txt" in deck
     res = run_lammps(deck, nprocs=8, cwd=cwd, variables={"problem": problem, "method": TARGET,
                      "nchunk": 10, "chunk": 300, "dumpevery": 1000})
     if not res.ok:

@@ -29,7 +29,7 @@ using namespace FixConst;
 
 FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), measure(COUNT), power(0), scale_distance(0), face_area(0), niter(1), ninitial(0), nlloyd(0),
-    initial_done(0), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.0), compact(0.0), cap(0.25), gain(0.25), ivar(-1),
+    initial_done(0), ngrid(0), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.0), compact(0.0), cap(0.25), gain(0.25), ivar(-1),
     imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0),
     work_last(0.0), wall_last(0.0), pending(0), cellfp(nullptr)
 {
@@ -94,6 +94,10 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
       niter = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (niter < 1)
         error->all(FLERR, iarg + 1, "fix vd3/balance iterations must be >= 1, not {}", niter);
+    } else if (strcmp(arg[iarg], "grid") == 0) {
+      ngrid = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (ngrid < 0 || ngrid > 64)
+        error->all(FLERR, iarg + 1, "fix vd3/balance grid must be in [0,64], not {}", ngrid);
     } else if (strcmp(arg[iarg], "cells") == 0) {
       cellfile = arg[iarg + 1];
     } else
@@ -189,16 +193,37 @@ void FixVD3Balance::setup_pre_exchange()
   const double t0 = platform::walltime();
   CommVD3 *c = vd3();
   std::vector<double> frac = c->generators_frac();
-  iterate(frac, c->weights(), ninitial, 1);
-  if (nlloyd > 0) {
-    // Lloyd steps from the balanced start make compact cells (fewer ghosts); for matter of
-    // even density they keep the counts near equal, and the balancing moves correct the rest
-    lloyd(frac, c->weights(), nlloyd);
-    iterate(frac, c->weights(), ninitial, 1);
-  }
+  if (ngrid) {
+    // one reduction of the load grid for all setup moves and Lloyd steps, which rank 0 makes
+    // alone (no collective in them; the other ranks wait instead of repeating the work)
+    std::vector<double> buf;
+    fill_grid(buf, 0, 1);
+    MPI_Reduce(comm->me ? buf.data() : MPI_IN_PLACE, buf.data(), buf.size(), MPI_DOUBLE, MPI_SUM,
+               0, world);
+    if (comm->me == 0) {
+      grid.collect(buf.data());
+      setup_moves(frac);
+    }
+    MPI_Bcast(frac.data(), frac.size(), MPI_DOUBLE, 0, world);
+  } else
+    setup_moves(frac);
   c->set_generators(frac, c->weights());
   nrebalance += 1.0;
   cost += platform::walltime() - t0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixVD3Balance::setup_moves(std::vector<double> &frac)
+{
+  const std::vector<double> &w = vd3()->weights();
+  iterate(frac, w, ninitial, 1);
+  if (nlloyd > 0) {
+    // Lloyd steps from the balanced start make compact cells (fewer ghosts); for matter of
+    // even density they keep the counts near equal, and the balancing moves correct the rest
+    lloyd(frac, w, nlloyd);
+    iterate(frac, w, ninitial, 1);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -348,8 +373,53 @@ void FixVD3Balance::rebalance()
     mine[7] = 1.0;
   }
   drift[0] = drift[1] = drift[2] = 0.0;
-  std::vector<double> all(8 * nprocs), load(nprocs);
-  MPI_Allgather(mine, 8, MPI_DOUBLE, all.data(), 8, MPI_DOUBLE, world);
+  std::vector<double> all(8 * nprocs), frac(3 * nprocs), weights(nprocs);
+  if (ngrid && niter > 1 && !power) {
+    // the gather and the load grid in one reduction to rank 0 (my slot, zeros elsewhere),
+    // which makes the move and its iterations alone (no collective in them) and sends the
+    // result: two collectives per move, and the other ranks wait instead of repeating the work
+    std::vector<double> buf;
+    fill_grid(buf, 8 * nprocs, 0);
+    std::copy(mine, mine + 8, buf.begin() + 8 * comm->me);
+    MPI_Reduce(comm->me ? buf.data() : MPI_IN_PLACE, buf.data(), buf.size(), MPI_DOUBLE, MPI_SUM,
+               0, world);
+    std::vector<double> out(4 * nprocs + 1);
+    if (comm->me == 0) {
+      grid.collect(buf.data() + 8 * nprocs);
+      std::copy(buf.begin(), buf.begin() + 8 * nprocs, all.begin());
+      move(all, frac, weights);
+      std::copy(frac.begin(), frac.end(), out.begin());
+      std::copy(weights.begin(), weights.end(), out.begin() + 3 * nprocs);
+      out[4 * nprocs] = imbalance;
+    }
+    MPI_Bcast(out.data(), out.size(), MPI_DOUBLE, 0, world);
+    std::copy(out.begin(), out.begin() + 3 * nprocs, frac.begin());
+    std::copy(out.begin() + 3 * nprocs, out.begin() + 4 * nprocs, weights.begin());
+    imbalance = out[4 * nprocs];
+  } else {
+    MPI_Allgather(mine, 8, MPI_DOUBLE, all.data(), 8, MPI_DOUBLE, world);
+    move(all, frac, weights);
+  }
+  c->set_generators(frac, weights);
+
+  pending = 1;
+  nrebalance += 1.0;
+  cost += platform::walltime() - t0;
+}
+
+/* ----------------------------------------------------------------------
+   the move of every generator from the gathered loads, drifts and centroid offsets (8 per
+   rank), then the balancing iterations on trial loads; sets the imbalance. Without the grid
+   the iterations need every rank (one allreduce each).
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::move(const std::vector<double> &all, std::vector<double> &frac,
+                         std::vector<double> &weights)
+{
+  CommVD3 *c = vd3();
+  const int nprocs = comm->nprocs;
+  const VD3::Box &box = c->box();
+  std::vector<double> load(nprocs);
   double lsum = 0.0, lmax = 0.0;
   for (int p = 0; p < nprocs; p++) {
     load[p] = all[8 * p];
@@ -363,7 +433,6 @@ void FixVD3Balance::rebalance()
   const std::vector<VD3::Cell> &cells = c->all_cells();
   const std::vector<double> &wold = c->weights();
   const double wtop = *std::max_element(wold.begin(), wold.end());
-  std::vector<double> frac(3 * nprocs), weights(nprocs);
   for (int p = 0; p < nprocs; p++) {
     const double *a = all.data() + 8 * p;
     double dg[3] = {0.0, 0.0, 0.0}, dw = 0.0;
@@ -389,12 +458,23 @@ void FixVD3Balance::rebalance()
   }
   const double wmin = *std::min_element(weights.begin(), weights.end());
   for (double &w : weights) w -= wmin;    // only differences matter
-  if (niter > 1 && !power && balance) iterate(frac, weights, niter - 1, 0);
-  c->set_generators(frac, weights);
-
-  pending = 1;
-  nrebalance += 1.0;
-  cost += platform::walltime() - t0;
+  if (niter > 1 && !power && balance) {
+    std::vector<double> bias;
+    if (ngrid) {
+      // half the grid's error at the present cells, whose loads were just measured, is taken
+      // off the estimates of the trial cells (a fraction of a cell away). In a crystal the
+      // error is systematic: uncorrected, the iterations settle where the grid, not the atoms,
+      // is balanced (3-d solid: 1.055); fully corrected, they overshoot where the true load is
+      // a staircase of the face position (rows of ~100-atom cells: 1.1-1.5). Measured both.
+      std::vector<double> gnow(3 * nprocs);
+      for (int p = 0; p < nprocs; p++)
+        for (int k = 0; k < 3; k++) gnow[3 * p + k] = cells[p].g[k];
+      bias.resize(nprocs);
+      grid.loads(nprocs, gnow.data(), wold.data(), bias.data());
+      for (int p = 0; p < nprocs; p++) bias[p] = 0.5 * (load[p] - bias[p]);
+    }
+    iterate(frac, weights, niter - 1, 0, bias.empty() ? nullptr : &bias);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -476,7 +556,7 @@ void FixVD3Balance::atom_weights(std::vector<double> &wat, int unit)
 ------------------------------------------------------------------------- */
 
 void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double> &weights,
-                            int nmove, int unit)
+                            int nmove, int unit, const std::vector<double> *bias)
 {
   CommVD3 *c = vd3();
   const int nprocs = comm->nprocs, nlocal = atom->nlocal;
@@ -484,16 +564,23 @@ void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double>
   double **x = atom->x;
 
   std::vector<double> wat;
-  atom_weights(wat, unit);
+  if (!ngrid) atom_weights(wat, unit);
 
   std::vector<double> gen(3 * nprocs), load(nprocs), part(nprocs);
   std::vector<VD3::Cell> cells;
   for (int it = 0; it < nmove; it++) {
     wrap(frac, gen);
-    std::fill(part.begin(), part.end(), 0.0);
-    for (int i = 0; i < nlocal; i++)
-      part[VD3::nearest(box, nprocs, gen.data(), weights.data(), x[i])] += wat[i];
-    MPI_Allreduce(part.data(), load.data(), nprocs, MPI_DOUBLE, MPI_SUM, world);
+    if (ngrid) {
+      // estimated from the grid of the last reduction: no collective
+      grid.loads(nprocs, gen.data(), weights.data(), load.data());
+      if (bias)
+        for (int p = 0; p < nprocs; p++) load[p] = std::max(0.0, load[p] + (*bias)[p]);
+    } else {
+      std::fill(part.begin(), part.end(), 0.0);
+      for (int i = 0; i < nlocal; i++)
+        part[VD3::nearest(box, nprocs, gen.data(), weights.data(), x[i])] += wat[i];
+      MPI_Allreduce(part.data(), load.data(), nprocs, MPI_DOUBLE, MPI_SUM, world);
+    }
     double lsum = 0.0, lmax = 0.0;
     for (int p = 0; p < nprocs; p++) lsum += load[p], lmax = std::max(lmax, load[p]);
     if (lsum <= 0.0 || lmax * nprocs <= thresh * lsum) break;
@@ -509,6 +596,25 @@ void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double>
         frac[3 * p + k] = (gen[3 * p + k] + sigma * dg[k] - box.lo[k]) / box.prd[k];
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   my atoms of the group binned into buf from offset on (zeroed, sized here), with the loads
+   of the trial moves (atom_weights)
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::fill_grid(std::vector<double> &buf, int offset, int unit)
+{
+  CommVD3 *c = vd3();
+  grid.setup(c->box(), comm->nprocs, ngrid, c->slab);
+  buf.assign(offset + grid.size(), 0.0);
+  std::vector<double> wat;
+  atom_weights(wat, unit);
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **x = atom->x;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) grid.add(buf.data() + offset, x[i], wat[i]);
 }
 
 /* ----------------------------------------------------------------------
@@ -546,19 +652,25 @@ void FixVD3Balance::lloyd(std::vector<double> &frac, const std::vector<double> &
   const int *mask = atom->mask;
   double **x = atom->x;
   std::vector<double> gen(3 * nprocs), part(4 * nprocs), sum(4 * nprocs);
-  const double tol = 0.01 * neighbor->cutneighmax;
+  // with the grid the centroids are known to a fraction of a bin: stop there (rectangles on a
+  // lattice are centroidal but unstable under Lloyd steps, which amplify the grid's error)
+  double tol = 0.01 * neighbor->cutneighmax;
+  if (ngrid) tol = std::max(tol, 0.1 * grid.width());
   for (int it = 0; it < nstep; it++) {
     wrap(frac, gen);
-    std::fill(part.begin(), part.end(), 0.0);
-    for (int i = 0; i < nlocal; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      const int p = VD3::nearest(box, nprocs, gen.data(), weights.data(), x[i]);
-      double d[3] = {x[i][0] - gen[3 * p], x[i][1] - gen[3 * p + 1], x[i][2] - gen[3 * p + 2]};
-      VD3::minimg(box, d);
-      part[4 * p] += 1.0;
-      for (int k = 0; k < 3; k++) part[4 * p + 1 + k] += d[k];
+    if (ngrid) grid.centroids(nprocs, gen.data(), weights.data(), sum.data());
+    else {
+      std::fill(part.begin(), part.end(), 0.0);
+      for (int i = 0; i < nlocal; i++) {
+        if (!(mask[i] & groupbit)) continue;
+        const int p = VD3::nearest(box, nprocs, gen.data(), weights.data(), x[i]);
+        double d[3] = {x[i][0] - gen[3 * p], x[i][1] - gen[3 * p + 1], x[i][2] - gen[3 * p + 2]};
+        VD3::minimg(box, d);
+        part[4 * p] += 1.0;
+        for (int k = 0; k < 3; k++) part[4 * p + 1 + k] += d[k];
+      }
+      MPI_Allreduce(part.data(), sum.data(), 4 * nprocs, MPI_DOUBLE, MPI_SUM, world);
     }
-    MPI_Allreduce(part.data(), sum.data(), 4 * nprocs, MPI_DOUBLE, MPI_SUM, world);
     double most = 0.0;
     for (int p = 0; p < nprocs; p++) {
       if (sum[4 * p] <= 0.0) continue;

@@ -12,6 +12,7 @@
 
 #include "fix.h"
 #include "vd3_cells.h"
+#include "vd3_grid.h"
 
 #include <string>
 #include <vector>
@@ -37,6 +38,7 @@ class FixVD3Balance : public Fix {
  private:
   enum { COUNT, PAIRS, TIME, VARIABLE };
   int nevery, measure, power, scale_distance, face_area, niter, ninitial, nlloyd, initial_done;
+  int ngrid;    // bins across a mean cell for the trial loads (0: from the atoms)
   double local_load_last;
   double sigma, flow, thresh, compact, cap, gain;
   std::string varname, cellfile;
@@ -48,7 +50,11 @@ class FixVD3Balance : public Fix {
   void after_exchange();
   int balance_shift(const VD3::Cell &, int, const std::vector<double> &, double *, double &);
   void atom_weights(std::vector<double> &, int);
-  void iterate(std::vector<double> &, const std::vector<double> &, int, int);
+  void move(const std::vector<double> &, std::vector<double> &, std::vector<double> &);
+  void iterate(std::vector<double> &, const std::vector<double> &, int, int,
+               const std::vector<double> *bias = nullptr);
+  void fill_grid(std::vector<double> &, int, int);
+  void setup_moves(std::vector<double> &);
   void lloyd(std::vector<double> &, const std::vector<double> &, int);
   void wrap(std::vector<double> &, std::vector<double> &);
   void statistics();
@@ -63,6 +69,7 @@ class FixVD3Balance : public Fix {
   double work_last, wall_last;
   int pending;
   FILE *cellfp;
+  VD3::LoadGrid grid;    // trial loads of the last reduction (ngrid > 0)
 
   std::vector<double> owner;    // per-atom owner rank, for dumps
 };
