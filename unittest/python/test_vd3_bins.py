@@ -92,3 +92,15 @@ def test_box_not_at_the_origin(run, tmp_path):
     base = LJ_2D.replace("0 20 0 20", "-7 7 -7 7")
     L = 14 * (2 / 0.8442) ** 0.5
     compare(run, tmp_path, base, [(g[0] - L / 2, g[1] - L / 2, 0.0) for g in strips(2, 2, L)], 2)
+
+
+@pytest.mark.parametrize("deck", ["lj3d", "eam"])
+def test_every_lattice_plane_on_a_bin_edge(run, tmp_path, deck):
+    """bins of half the lattice constant (binsize just under a/2 gives two bins per lattice
+    cell) put every lattice plane on a bin edge, in all three directions; cells reaching 2L
+    on 4 ranks. (A guard: these pass without the ghost placement too, the ties falling so
+    that no pair's bin offset changes sign.)"""
+    base, dim, L = DECKS[deck]
+    a = (4 / 0.8442) ** (1 / 3) if deck == "lj3d" else 3.615
+    base = re.sub(r"neigh_modify every", f"neigh_modify binsize {0.99 * a / 2!r} every", base)
+    compare(run, tmp_path, base, strips(4, dim, L), 4)
