@@ -40,11 +40,11 @@ def strips(n, dim, L, below=0.3):
 
 
 def compare(run, tmp_path, base, gens, nprocs, steps="run 20\n", install=None, rtol=1e-9,
-            columns=("Temp", "E_pair", "TotEng", "Press")):
-    text = THERMO + "thermo 10\n" + steps
-    if columns != ("Temp", "E_pair", "TotEng", "Press"):
-        text = text.replace("press atoms", "press atoms " + " ".join(
-            c for c in columns if c.startswith("c_")))
+            columns=("Temp", "E_pair", "TotEng", "Press"), every=10):
+    """brick and vd3 (generators gens) on nprocs ranks: the same neighbor count at the end
+    and the same thermo columns (compute columns are added to the thermo style)"""
+    text = THERMO.replace("press atoms", " ".join(
+        ["press atoms"] + [c for c in columns if c.startswith("c_")])) + f"thermo {every}\n" + steps
     ref = run(base + text, nprocs=nprocs, cwd=tmp_path / "brick")
     assert ref.ok, ref.stdout[-2000:]
     (tmp_path / "vd3").mkdir()
@@ -104,3 +104,17 @@ def test_every_lattice_plane_on_a_bin_edge(run, tmp_path, deck):
     a = (4 / 0.8442) ** (1 / 3) if deck == "lj3d" else 3.615
     base = re.sub(r"neigh_modify every", f"neigh_modify binsize {0.99 * a / 2!r} every", base)
     compare(run, tmp_path, base, strips(4, dim, L), 4)
+
+
+def test_occasional_half_list_between_reneighborings(run, tmp_path):
+    """atoms at rest on the lattice (no integrator), reneighboring at steps 0 and 10: compute
+    rdf with a cutoff of its own (own bins, also with L * bininv < nbin), invoked by thermo at
+    steps 0 and 15 only, builds its half list at step 15, when the forward communications
+    have reset the ghost coordinates to the unplaced ones. LAMMPS bins the atoms of every
+    list, occasional ones included, at each reneighboring (Neighbor::build), so the list
+    still uses the bins of step 10; its coordination number at the cutoff must be brick's"""
+    base, dim, L = DECKS["lj2d"]
+    base = base.replace("fix 1 all nve\n", "comm_modify cutoff 3.3\n")
+    base += "compute rdf all rdf 60 cutoff 2.9\n"
+    compare(run, tmp_path, base, strips(4, dim, L), 4, steps="run 15\n", every=15,
+            columns=("Temp", "E_pair", "TotEng", "Press", "c_rdf[60][3]"))
