@@ -751,7 +751,7 @@ void CommVD3::borders()
   if (zoneatoms) tight_zones();
   std::vector<double> moved;
   bin_grids();
-  if ((int) fixes.size() < nswap) fixes.resize(nswap);
+  if ((int) placed.size() < nswap) placed.resize(nswap);
 
   // send lists for every swap first: all ghosts come from owned atoms
   for (int s = 0; s < nswap; s++) {
@@ -791,10 +791,10 @@ void CommVD3::borders()
         }
       }
       sendnum[s][m] = ncount;
-      if ((int) fixes[s].size() < nsendproc[s]) fixes[s].resize(nsendproc[s]);
-      fixes[s][m].clear();
+      if ((int) placed[s].size() < nsendproc[s]) placed[s].resize(nsendproc[s]);
+      placed[s][m].clear();
       if (!grids.empty() && pbc_flag[s][m])
-        place_ghosts(sendlist[s][m], ncount, pbc[s][m], fixes[s][m]);
+        place_ghosts(sendlist[s][m], ncount, pbc[s][m], placed[s][m]);
       smaxone = std::max(smaxone, ncount);
       nall += ncount;
     }
@@ -814,7 +814,7 @@ void CommVD3::borders()
     if (sendother[s])
       for (int m = 0; m < nsend; m++) {
         cntsend[2 * m] = sendnum[s][m];
-        cntsend[2 * m + 1] = fixes[s][m].size() / 2;
+        cntsend[2 * m + 1] = placed[s][m].size() / 2;
         MPI_Send(&cntsend[2 * m], 2, MPI_INT, sendproc[s][m], 0, world);
       }
     if (recvother[s]) MPI_Waitall(nrecv, requests, MPI_STATUS_IGNORE);
@@ -844,14 +844,14 @@ void CommVD3::borders()
       for (int m = 0; m < nrecv; m++)
         MPI_Irecv(&buf_recv[size_border * forward_recv_offset[s][m]], recvnum[s][m] * size_border,
                   MPI_DOUBLE, recvproc[s][m], 0, world, &requests[m]);
-    int nfixrecv = 0;
-    for (int m = 0; m < nrecv; m++) nfixrecv += cntrecv[2 * m + 1];
-    fixrecv.resize(2 * nfixrecv);
-    fixreq.assign(nrecv, MPI_REQUEST_NULL);
+    int nplacedrecv = 0;
+    for (int m = 0; m < nrecv; m++) nplacedrecv += cntrecv[2 * m + 1];
+    placedrecv.resize(2 * nplacedrecv);
+    placedreq.assign(nrecv, MPI_REQUEST_NULL);
     for (int m = 0, off = 0; m < nrecv; off += 2 * cntrecv[2 * m + 1], m++)
       if (cntrecv[2 * m + 1])
-        MPI_Irecv(&fixrecv[off], 2 * cntrecv[2 * m + 1], MPI_DOUBLE, recvproc[s][m], 1, world,
-                  &fixreq[m]);
+        MPI_Irecv(&placedrecv[off], 2 * cntrecv[2 * m + 1], MPI_DOUBLE, recvproc[s][m], 1, world,
+                  &placedreq[m]);
     if (sendother[s])
       for (int m = 0; m < nsend; m++) {
         const int n = ghost_velocity
@@ -860,8 +860,8 @@ void CommVD3::borders()
             : avec->pack_border(sendnum[s][m], sendlist[s][m], buf_send, pbc_flag[s][m],
                                 pbc[s][m]);
         MPI_Send(buf_send, n, MPI_DOUBLE, sendproc[s][m], 0, world);
-        if (!fixes[s][m].empty())
-          MPI_Send(fixes[s][m].data(), fixes[s][m].size(), MPI_DOUBLE, sendproc[s][m], 1, world);
+        if (!placed[s][m].empty())
+          MPI_Send(placed[s][m].data(), placed[s][m].size(), MPI_DOUBLE, sendproc[s][m], 1, world);
       }
     if (sendself[s]) {
       if (ghost_velocity) {
@@ -873,7 +873,7 @@ void CommVD3::borders()
                           pbc[s][nsend]);
         avec->unpack_border(recvnum[s][nrecv], firstrecv[s][nrecv], buf_send);
       }
-      apply_fixes(firstrecv[s][nrecv], fixes[s][nsend].data(), fixes[s][nsend].size() / 2);
+      apply_placed(firstrecv[s][nrecv], placed[s][nsend].data(), placed[s][nsend].size() / 2);
     }
     if (recvother[s])
       for (int i = 0; i < nrecv; i++) {
@@ -886,10 +886,10 @@ void CommVD3::borders()
           avec->unpack_border(recvnum[s][m], firstrecv[s][m],
                               &buf_recv[size_border * forward_recv_offset[s][m]]);
       }
-    if (nfixrecv) {
-      MPI_Waitall(nrecv, fixreq.data(), MPI_STATUSES_IGNORE);
+    if (nplacedrecv) {
+      MPI_Waitall(nrecv, placedreq.data(), MPI_STATUSES_IGNORE);
       for (int m = 0, off = 0; m < nrecv; off += 2 * cntrecv[2 * m + 1], m++)
-        apply_fixes(firstrecv[s][m], &fixrecv[off], cntrecv[2 * m + 1]);
+        apply_placed(firstrecv[s][m], &placedrecv[off], cntrecv[2 * m + 1]);
     }
 
     atom->nghost += nall;
@@ -1026,14 +1026,14 @@ void CommVD3::place_ghosts(const int *list, int n, const int *shift, std::vector
   }
 }
 
-void CommVD3::apply_fixes(int first, const double *fix, int nfix)
+void CommVD3::apply_placed(int first, const double *pc, int n)
 {
   double **x = atom->x;
-  for (int i = 0; i < nfix; i++) {
-    const int code = static_cast<int>(fix[2 * i]);
-    x[first + code / 3][code % 3] = fix[2 * i + 1];
+  for (int i = 0; i < n; i++) {
+    const int code = static_cast<int>(pc[2 * i]);
+    x[first + code / 3][code % 3] = pc[2 * i + 1];
   }
-  nplaced += nfix;
+  nplaced += n;
 }
 
 /* ---------------------------------------------------------------------- */

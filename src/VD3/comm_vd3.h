@@ -143,15 +143,15 @@ class CommVD3 : public CommTiled {
     int n[3];
   };
   std::vector<BinGrid> grids;                             // every distinct bin grid in use
-  std::vector<std::vector<std::vector<double>>> fixes;    // swap, send slot -> (3 i + k, x)
+  std::vector<std::vector<std::vector<double>>> placed;    // swap, send slot -> (3 q + k, x)
   std::vector<int> cntsend, cntrecv;
-  std::vector<double> fixrecv;
-  std::vector<MPI_Request> fixreq;
+  std::vector<double> placedrecv;
+  std::vector<MPI_Request> placedreq;
   bigint nplaced;    // ghost coordinates moved onto their bin (cumulative, this rank)
   int warned_bins;
   void bin_grids();
   void place_ghosts(const int *list, int n, const int *shift, std::vector<double> &out);
-  void apply_fixes(int first, const double *fix, int nfix);
+  void apply_placed(int first, const double *pc, int n);
 };
 
 }    // namespace LAMMPS_NS

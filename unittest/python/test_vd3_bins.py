@@ -81,9 +81,15 @@ def test_second_bin_grid_of_a_custom_cutoff_list(run, tmp_path):
             columns=("Temp", "E_pair", "TotEng", "Press", "c_sc"))
 
 
-def test_multi_neighbor_bins(run, tmp_path):
+@pytest.mark.parametrize("style", ["multi", "nsq"])
+def test_other_neighbor_styles(run, tmp_path, style):
+    """multi: a bin grid per collection; nsq: no bins (nothing to place). Not multi/old: in
+    LAMMPS 4Feb2025 NPairMultiOld reads the stencil distance of the central bin, which
+    NStencilMultiOld never sets (valgrind: uninitialised value), so whether it keeps the
+    pairs of an atom's own bin depends on the heap (it loses some under vd3 on 2 ranks, not
+    under valgrind)"""
     base, dim, L = DECKS["lj2d"]
-    base = base.replace("neighbor 0.3 bin", "neighbor 0.3 multi")
+    base = base.replace("neighbor 0.3 bin", f"neighbor 0.3 {style}")
     compare(run, tmp_path, base, strips(2, dim, L), 2)
 
 
