@@ -411,7 +411,7 @@ void PairCSPH::density_finish()
 
 /* ----------------------------------------------------------------------
    the in-range neighbours of i with their geometry; returns their number. OUT = 0: into the
-   nb arrays (j, dx dy dz r 1/r G); OUT = 1: j into oj, (r, G, e) into og (5 per pair, 4 in 2-D);
+   nb arrays (j, dx dy dz r 1/r G); OUT = 1: j into oj, (1/r, G) into og;
    OUT = 2: as 1, and the pair terms of the summation density into rho_eval (fixed h).
    The scan stores every entry and advances only on the in-range ones (no branch on data);
    list order is kept, so sums come out as with a plain loop over the list. oj needs room
@@ -422,7 +422,7 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
 {
   constexpr bool HVAR = (FLAGS & F_HVAR) != 0;
   constexpr bool D3 = (FLAGS & F_2D) == 0;
-  constexpr int S = D3 ? 5 : 4;
+  constexpr int S = PG_STRIDE;
   const double *x0 = atom->x[0];
   const int *type = atom->type;
   const int itype = type[i];
@@ -493,11 +493,8 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
     const double G = gn * Kernel<KERNEL>::g(r * hi);
     if constexpr (OUT) {
       double *g = og + S * k;
-      g[PG_R] = r;
+      g[PG_RINV] = rinv;
       g[PG_G] = G;
-      g[PG_EX] = dx * rinv;
-      g[PG_EY] = dy * rinv;
-      if constexpr (D3) g[PG_EZ] = dz * rinv;
       if constexpr (OUT == 2) {
         const double w = wn * Kernel<KERNEL>::f(r * hi);
         rhoi += (rmass ? rmass[j] : mass[type[j]]) * w;
@@ -507,7 +504,6 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
       bdx[k] = dx;
       bdy[k] = dy;
       if (D3) bdz[k] = dz;
-      br[k] = r;
       bri[k] = rinv;
       bg[k] = G;
     }
@@ -517,14 +513,13 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
 }
 
 /* ----------------------------------------------------------------------
-   the pairs in range of every list entry and their (r, G, e): entry ii has the pairs
+   the pairs in range of every list entry and their (1/r, G): entry ii has the pairs
    [pair_off[ii], pair_off[ii+1]) of pair_j and pair_geom
 ------------------------------------------------------------------------- */
 
 template <int KERNEL, int FLAGS, int OUT> void PairCSPH::collect_pairs()
 {
-  constexpr bool D3 = (FLAGS & F_2D) == 0;
-  constexpr int S = D3 ? 5 : 4;
+  constexpr int S = PG_STRIDE;
   pair_off.resize(list->inum + 1);
   bigint off = 0;
   for (int ii = 0; ii < list->inum; ii++) {
@@ -557,7 +552,7 @@ template <int FLAGS> void PairCSPH::gradients()
   constexpr bool D3 = (FLAGS & F_2D) == 0;
   constexpr bool RHO = (FLAGS & F_GRHO) != 0;
   constexpr int NG = ngrad_of(D3, RHO);
-  constexpr int S = D3 ? 5 : 4;
+  constexpr int S = PG_STRIDE;
   // offsets: grad P, symmetric grad v, grad rho
   constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
   const int nlocal = atom->nlocal;
@@ -565,22 +560,25 @@ template <int FLAGS> void PairCSPH::gradients()
   const int newton = force->newton_pair;
   double *gf = grad;
   const double *q0 = pk[0];
+  const double *x0 = atom->x[0];
   if (nall) memset(gf, 0, sizeof(double) * NG * nall);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const double *qi = q0 + NPACK * i;
     const double voli = qi[PM] * qi[PRINV];
     const double rhoi = qi[PRHO], pi = qi[PP], vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
+    const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
     const int *jl = pair_j.data() + pair_off[ii];
     const double *pg = pair_geom.data() + S * pair_off[ii];
     const int n = pair_off[ii + 1] - pair_off[ii];
     double gi[NG] = {0.0};
     for (int k = 0; k < n; k++) {
       const int j = jl[k];
-      // G e = grad_i W_ij
+      // G e = grad_i W_ij, e = (x_j - x_i)/r
       const double *g = pg + S * k;
-      const double gx = g[PG_G] * g[PG_EX], gy = g[PG_G] * g[PG_EY];
-      const double gz = D3 ? g[PG_G] * g[PG_EZ] : 0.0;
+      const double gr = g[PG_G] * g[PG_RINV];
+      const double gx = gr * (x0[3 * j] - xi), gy = gr * (x0[3 * j + 1] - yi);
+      const double gz = D3 ? gr * (x0[3 * j + 2] - zi) : 0.0;
       const double *qj = q0 + NPACK * j;
       const double volj = qj[PM] * qj[PRINV];
       const double dp = qj[PP] - pi;
@@ -650,7 +648,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
   constexpr bool D3 = (FLAGS & F_2D) == 0;
   // the pairs of the step are stored (order 2, summation density): no range scan here
   constexpr bool PAIRS = RECON != FIRST || (FLAGS & F_PAIRS) != 0;
-  constexpr int S = D3 ? 5 : 4;
+  constexpr int S = PG_STRIDE;
   // the density is reconstructed for the solvers whose solution it enters beyond the
   // impedance rho c (hllc: the mass fluxes rho (S - u); exact)
   constexpr bool RRHO = RECON != FIRST && (SOLVER == HLLC || SOLVER == EXACT);
@@ -659,6 +657,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
   double *f0 = atom->f[0];
   double *r0 = rates[0];
   const double *q0 = pk[0];
+  const double *x0 = atom->x[0];
   const double *gf = grad;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -668,7 +667,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
   const Gas *gas = hub->gas_type().data();
   const int *bj = nbj;
   const double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
-  const double *br = nbd + NB_R * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
+  const double *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -677,9 +676,10 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     const double vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
     const double rhoi = qi[PRHO], pi = qi[PP], ci = qi[PC], rhoinvi = qi[PRINV];
     const double mi = qi[PM];
+    const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
     const double *gi = RECON != FIRST ? gf + NG * i : nullptr;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
-    // stored pairs (order 2, summation density): the pairs in range and (r, G, e) as
+    // stored pairs (order 2, summation density): the pairs in range and (1/r, G) as
     // collect_pairs found them
     int n;
     const int *jl = bj;
@@ -695,22 +695,22 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     for (int k = 0; k < n; k++) {
       const int j = jl[k];
       const int jtype = type[j];
-      double r, G, ex, ey, ez;
+      double rinv, G, dx, dy, dz;
       if constexpr (PAIRS) {
         const double *g = pg + S * k;
-        r = g[PG_R];
+        rinv = g[PG_RINV];
         G = g[PG_G];
-        ex = g[PG_EX];
-        ey = g[PG_EY];
-        ez = D3 ? g[PG_EZ] : 0.0;
+        dx = x0[3 * j] - xi;
+        dy = x0[3 * j + 1] - yi;
+        dz = D3 ? x0[3 * j + 2] - zi : 0.0;
       } else {
-        const double rinv = bri[k];
-        r = br[k];
+        rinv = bri[k];
         G = bg[k];
-        ex = bdx[k] * rinv;
-        ey = bdy[k] * rinv;
-        ez = D3 ? bdz[k] * rinv : 0.0;
+        dx = bdx[k];
+        dy = bdy[k];
+        dz = D3 ? bdz[k] : 0.0;
       }
+      const double ex = dx * rinv, ey = dy * rinv, ez = D3 ? dz * rinv : 0.0;
       const double *qj = q0 + NPACK * j;
       const double ui = D3 ? vxi * ex + vyi * ey + vzi * ez : vxi * ex + vyi * ey;
       const double uj = D3 ? qj[PV] * ex + qj[PV + 1] * ey + qj[PV + 2] * ez
@@ -721,47 +721,48 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       const double pf = pfloor[itype] > pfloor[jtype] ? pfloor[itype] : pfloor[jtype];
       if constexpr (RECON != FIRST) {
         // reconstruct u, P (and rho for hllc, exact) to the pair midpoint (c stays the
-        // particle's); keep first order if non-physical
-        const double hr = 0.5 * r;
+        // particle's); keep first order if non-physical. The changes over half the distance
+        // are grad f . d/2 and e.grad(v).d/2 (d/2 = e r/2)
+        const double hx = 0.5 * dx, hy = 0.5 * dy, hz = 0.5 * dz;
         const double *gj = gf + NG * j;
         double sri = 0.0, srj = 0.0, spi, spj, si, sj;
         if constexpr (D3) {
           if constexpr (RRHO) {
-            sri = gi[GR] * ex + gi[GR + 1] * ey + gi[GR + 2] * ez;
-            srj = gj[GR] * ex + gj[GR + 1] * ey + gj[GR + 2] * ez;
+            sri = gi[GR] * hx + gi[GR + 1] * hy + gi[GR + 2] * hz;
+            srj = gj[GR] * hx + gj[GR + 1] * hy + gj[GR + 2] * hz;
           }
-          spi = gi[GP] * ex + gi[GP + 1] * ey + gi[GP + 2] * ez;
-          spj = gj[GP] * ex + gj[GP + 1] * ey + gj[GP + 2] * ez;
-          // e.grad(v).e from the symmetric part
-          const double exx = ex * ex, eyy = ey * ey, ezz = ez * ez;
-          const double exy = 2.0 * ex * ey, exz = 2.0 * ex * ez, eyz = 2.0 * ey * ez;
+          spi = gi[GP] * hx + gi[GP + 1] * hy + gi[GP + 2] * hz;
+          spj = gj[GP] * hx + gj[GP + 1] * hy + gj[GP + 2] * hz;
+          // e.grad(v).d/2 from the symmetric part
+          const double exx = hx * ex, eyy = hy * ey, ezz = hz * ez;
+          const double exy = 2.0 * hx * ey, exz = 2.0 * hx * ez, eyz = 2.0 * hy * ez;
           si = gi[GV] * exx + gi[GV + 1] * eyy + gi[GV + 2] * ezz + gi[GV + 3] * exy +
               gi[GV + 4] * exz + gi[GV + 5] * eyz;
           sj = gj[GV] * exx + gj[GV + 1] * eyy + gj[GV + 2] * ezz + gj[GV + 3] * exy +
               gj[GV + 4] * exz + gj[GV + 5] * eyz;
         } else {
           if constexpr (RRHO) {
-            sri = gi[GR] * ex + gi[GR + 1] * ey;
-            srj = gj[GR] * ex + gj[GR + 1] * ey;
+            sri = gi[GR] * hx + gi[GR + 1] * hy;
+            srj = gj[GR] * hx + gj[GR + 1] * hy;
           }
-          spi = gi[GP] * ex + gi[GP + 1] * ey;
-          spj = gj[GP] * ex + gj[GP + 1] * ey;
-          const double exx = ex * ex, eyy = ey * ey, exy = 2.0 * ex * ey;
+          spi = gi[GP] * hx + gi[GP + 1] * hy;
+          spj = gj[GP] * hx + gj[GP + 1] * hy;
+          const double exx = hx * ex, eyy = hy * ey, exy = 2.0 * hx * ey;
           si = gi[GV] * exx + gi[GV + 1] * eyy + gi[GV + 2] * exy;
           sj = gj[GV] * exx + gj[GV + 1] * eyy + gj[GV + 2] * exy;
         }
         double rl = rhoi, rr = rhoj;
         if constexpr (RRHO) {
           const double dr = 0.5 * (rhoj - rhoi);
-          rl += limit<RECON>(hr * sri, dr);
-          rr -= limit<RECON>(hr * srj, dr);
+          rl += limit<RECON>(sri, dr);
+          rr -= limit<RECON>(srj, dr);
         }
         const double dp = 0.5 * (pj - pi);
-        const double pl = pi + limit<RECON>(hr * spi, dp);
-        const double pr = pj - limit<RECON>(hr * spj, dp);
+        const double pl = pi + limit<RECON>(spi, dp);
+        const double pr = pj - limit<RECON>(spj, dp);
         const double du = 0.5 * (uj - ui);
-        const double ul = ui + limit<RECON>(hr * si, du);
-        const double ur = uj - limit<RECON>(hr * sj, du);
+        const double ul = ui + limit<RECON>(si, du);
+        const double ur = uj - limit<RECON>(sj, du);
         if ((!RRHO || (rl > 0.0 && rr > 0.0)) && pl >= pf && pr >= pf) {
           L = State{rl, ul, pl, ci};
           R = State{rr, ur, pr, cj};
@@ -807,7 +808,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       const double fp = w * mi * mj * ps;
       // f_i = -fp e: the virial of the pair with d = x_i - x_j = -r e
       if constexpr ((FLAGS & F_VIRIAL) != 0)
-        ev_tally(i, j, nlocal, newton, 0.0, 0.0, fp / r, -r * ex, -r * ey, -r * ez);
+        ev_tally(i, j, nlocal, newton, 0.0, 0.0, fp * rinv, -dx, -dy, -dz);
       fxi -= fp * ex;
       fyi -= fp * ey;
       if (D3) fzi -= fp * ez;

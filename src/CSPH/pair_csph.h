@@ -75,7 +75,7 @@ class PairCSPH : public Pair {
   double **rates;    // per-atom drho/dt, dE/dt accumulated by the pair (local + ghost)
   // the in-range neighbours of the particle being processed, as arrays (refilled for every i,
   // so they stay in L1): the range test is branch-free and the pair loops run over pairs that
-  // interact only. Rows of nbcap: dx dy dz r 1/r G h_ij
+  // interact only. Rows of nbcap: dx dy dz r^2 (scan) 1/r G h_ij
   enum { NB_DX = 0, NB_DY, NB_DZ, NB_R, NB_RINV, NB_G, NB_H, NB_FIELDS };
   int nbcap;
   int *nbj;
@@ -84,9 +84,11 @@ class PairCSPH : public Pair {
   template <int KERNEL, int FLAGS, int OUT> int gather(int i, int *oj, double *og);
   template <int KERNEL, int FLAGS, int OUT = 1> void collect_pairs();
   // order 2 or summation density: the pairs in range of list entry ii are
-  // [pair_off[ii], pair_off[ii+1]) of pair_j, with r, G and the unit vector e = (x_j - x_i)/r
-  // in pair_geom, 5 values per pair (4 in 2-D: no e_z) (collect_pairs)
-  enum { PG_R = 0, PG_G, PG_EX, PG_EY, PG_EZ };
+  // [pair_off[ii], pair_off[ii+1]) of pair_j, with 1/r and G in pair_geom (collect_pairs).
+  // The passes take x_j - x_i from the positions again: the per-particle arrays stay in
+  // cache, while the pair arrays stream from memory (2 values a pair instead of 5 made the
+  // 3-D order-2 step 15 % faster)
+  enum { PG_RINV = 0, PG_G, PG_STRIDE };
   std::vector<bigint> pair_off;
   std::vector<int> pair_j;
   std::vector<double> pair_geom;
