@@ -43,9 +43,9 @@ static const char *const STATE_NAMES[] = {"csph_rho",  "csph_e",     "csph_p",  
                                           "csph_drho", "csph_de",    "csph_epred", "csph_rho_eval"};
 
 FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), id_state(nullptr), nmax_fpair(0), fpair(nullptr), pair(nullptr),
-    dt_first(0.0), dt_pending(false), setup_mode(SETUP_NONE), have_state(false), state_hash(0),
-    dt_next(0.0)
+    Fix(lmp, narg, arg), id_state(nullptr), summation_pending(false), summation_deficient(false),
+    nmax_fpair(0), fpair(nullptr), nmaterial(0), pair(nullptr), dt_first(0.0), dt_pending(false), setup_mode(SETUP_NONE), have_state(false),
+    state_hash(0), dt_next(0.0)
 {
   const std::string units = update->unit_style;
   if (units != "si" && units != "cgs" && units != "micro" && units != "nano" && units != "lj")
@@ -225,6 +225,22 @@ void FixCSPH::init()
                    need_gas, t, eos_type[t]->name);
     }
   }
+
+  // materials: types with one EOS (the same fix, or the same model and coefficients) are one
+  // material; the order-2 slopes do not cross from one material into another
+  material_type_.assign(ntypes + 1, 0);
+  nmaterial = 0;
+  for (int t = 1; t <= ntypes; t++) {
+    if (!eos_type[t]) continue;
+    int m = 0;
+    for (int u = 1; u < t && !m; u++)
+      if (eos_type[u] &&
+          (eos_type[u] == eos_type[t] ||
+           (eos_type[u]->name == eos_type[t]->name && eos_type[u]->coeffs == eos_type[t]->coeffs &&
+            eos_type[u]->s == eos_type[t]->s && eos_type[u]->pfloor == eos_type[t]->pfloor)))
+        m = material_type_[u];
+    material_type_[t] = m ? m : ++nmaterial;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -271,8 +287,10 @@ void FixCSPH::eos_local(double *rho, double *e)
       what = fmt::format("state outside the {} domain (density)", eos_type[type[i]]->name);
       val = rho[i];
     }
-    error->one(FLERR, "CSPH non-physical state: atom {} at step {}: {} = {}", atom->tag[i],
-               update->ntimestep, what, val);
+    error->one(FLERR, "CSPH non-physical state: atom {} at step {}: {} = {}{}", atom->tag[i],
+               update->ntimestep, what, val,
+               summation_deficient ? " (density summation with kernel-deficient atoms: see "
+                                     "the warning at setup)" : "");
   }
 }
 
@@ -316,6 +334,64 @@ void FixCSPH::setup_pre_force(int)
     eos_local(rho_p, e_eval());
     comm_state();
   }
+  // the first summation of a fresh state is compared with the densities that were set
+  summation_pending = summation_flag && !unchanged;
+}
+
+/* ----------------------------------------------------------------------
+   density summation, first evaluation of a fresh state: particles of a material with a
+   reference density (not an ideal gas) whose kernel sum is far from the density they were
+   given lack neighbours (a free surface, a wall without mirror terms, a material
+   interface). The deficit is a spurious tension of about rho0 c0^2 (1 - rho_sum/rho_set):
+   for tin at a free end 25 GPa, which tears the surface particle off and stops the run
+   (bench/csph_verification tin_wall). Called by the pair style before the sum replaces the
+   set density; a warning, since a gas or a periodic solid is fine.
+------------------------------------------------------------------------- */
+
+void FixCSPH::check_summation(const double *rho_sum)
+{
+  if (!summation_pending) return;
+  summation_pending = false;
+  const double *rho_set = rho();
+  const int *type = atom->type;
+  double g, pinf;
+  bigint n = 0;
+  struct {
+    double ratio;
+    int rank;
+  } mine{1.0, comm->me}, worst;
+  int iworst = -1;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit) || !(rho_set[i] > 0.0)) continue;
+    const CSPH::EOS *eos = eos_type[type[i]];
+    if (eos->gas(g, pinf) && pinf == 0.0) continue;    // an ideal gas has no reference density
+    const double ratio = rho_sum[i] / rho_set[i];
+    if (std::fabs(ratio - 1.0) <= SUMMATION_TOLERANCE) continue;
+    n++;
+    if (std::fabs(ratio - 1.0) > std::fabs(mine.ratio - 1.0)) {
+      mine.ratio = ratio;
+      iworst = i;
+    }
+  }
+  bigint nall = 0;
+  MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  summation_deficient = nall > 0;
+  if (!nall) return;
+  // the largest deviation and its atom (MINLOC on minus the deviation)
+  mine.ratio = -std::fabs(mine.ratio - 1.0);
+  MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  double info[3] = {0.0, 0.0, 0.0};
+  if (comm->me == worst.rank && iworst >= 0)
+    info[0] = atom->tag[iworst], info[1] = rho_set[iworst], info[2] = rho_sum[iworst];
+  MPI_Bcast(info, 3, MPI_DOUBLE, worst.rank, world);
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Fix csph density summation: the kernel sum of {} atoms of a material with a "
+                   "reference density differs from their set density by more than {}% (atom "
+                   "{}: set {}, summed {}): they lack neighbours (free surface, wall, material "
+                   "interface) and carry a spurious pressure of about rho0 c0^2 times the "
+                   "deficit; use fix csph density continuity (the default) for such materials",
+                   nall, 100.0 * SUMMATION_TOLERANCE, (bigint) info[0], info[1], info[2]);
 }
 
 /* ----------------------------------------------------------------------

@@ -67,21 +67,29 @@ class FixCSPH : public Fix {
   const std::vector<double> &shock_s() const { return s_type; }
   const std::vector<double> &p_floor() const { return pfloor_type; }
   const std::vector<CSPH::Gas> &gas_type() const { return gas_type_; }
+  // material index (1, 2, ...) per type: types with the same EOS share one
+  const std::vector<int> &material_type() const { return material_type_; }
+  int materials() const { return nmaterial; }
   void require_gas(const char *who) { need_gas = who; }
   void eos_local(double *rho, double *e);    // P, c of local atoms from (rho, e), checked
   void comm_state();                         // rho_eval, P, c, v_eval to ghosts
+  void check_summation(const double *rho_sum);    // warn of kernel-deficient solids (setup)
 
  private:
   char *id_state;    // internal fix property/atom
   int irho, ie, ip, ic, idrho, ide, iacc, iepred, irhoe, ive;
   double cfl, fcfl, vcfl, dtmax, dtmin, dt_collapse;
   bool adaptive, summation_flag, energy_flag, riemann_density;
+  bool summation_pending, summation_deficient;
+  static constexpr double SUMMATION_TOLERANCE = 0.02;    // relative, check_summation()
   int nmax_fpair;
   double **fpair;    // pair forces of the last evaluation (local atoms)
   bool external_forces;    // a fix after this one adds forces in post_force
   std::vector<CSPH::EOS *> eos_type;    // per atom type
   std::vector<double> s_type, pfloor_type;
   std::vector<CSPH::Gas> gas_type_;
+  std::vector<int> material_type_;
+  int nmaterial;
   std::string need_gas;
   class PairCSPH *pair;
   double dt_first;

@@ -349,10 +349,12 @@ void PairCSPH::compute(int eflag, int vflag)
   if (order == 2) {
     if (!hub->summation()) CSPH_GK(collect_pairs);
     const bool grho = solver == HLLC || solver == EXACT;
+#define CSPH_GM(F) (hub->materials() > 1 ? gradients<F | F_MAT>() : gradients<F>())
     if (dimension == 2)
-      grho ? gradients<F_2D | F_GRHO>() : gradients<F_2D>();
+      grho ? CSPH_GM(F_2D | F_GRHO) : CSPH_GM(F_2D);
     else
-      grho ? gradients<F_GRHO>() : gradients<0>();
+      grho ? CSPH_GM(F_GRHO) : CSPH_GM(0);
+#undef CSPH_GM
   }
 #undef CSPH_GK
 #undef CSPH_G
@@ -404,6 +406,7 @@ void PairCSPH::density_finish()
     comm->reverse_comm(this, 1);
   }
   double *rs = hub->rho();
+  hub->check_summation(rho);
   for (int i = 0; i < nlocal; i++) rs[i] = rho[i];
   hub->eos_local(rho, hub->e_eval());
   hub->comm_state();
@@ -549,7 +552,10 @@ template <int KERNEL, int FLAGS, int OUT> void PairCSPH::collect_pairs()
 }
 
 /* ----------------------------------------------------------------------
-   particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of P, v (and rho)
+   particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of P, v (and rho).
+   With several materials (F_MAT) only neighbours of the particle's own material count: a
+   slope taken across a material interface carries the other material's state into this one
+   (tin's GPa into air next to it, whose reconstructed pressure then sets P* of the pair)
 ------------------------------------------------------------------------- */
 
 template <int FLAGS> void PairCSPH::gradients()
@@ -558,6 +564,9 @@ template <int FLAGS> void PairCSPH::gradients()
   constexpr bool RHO = (FLAGS & F_GRHO) != 0;
   constexpr int NG = ngrad_of(D3, RHO);
   constexpr int S = D3 ? 5 : 4;
+  constexpr bool MAT = (FLAGS & F_MAT) != 0;
+  const int *type = atom->type;
+  const int *mat = hub->material_type().data();
   // offsets: grad P, symmetric grad v, grad rho
   constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
   const int nlocal = atom->nlocal;
@@ -575,8 +584,11 @@ template <int FLAGS> void PairCSPH::gradients()
     const double *pg = pair_geom.data() + S * pair_off[ii];
     const int n = pair_off[ii + 1] - pair_off[ii];
     double gi[NG] = {0.0};
+    const int mati = MAT ? mat[type[i]] : 0;
     for (int k = 0; k < n; k++) {
       const int j = jl[k];
+      if constexpr (MAT)
+        if (mat[type[j]] != mati) continue;
       // G e = grad_i W_ij
       const double *g = pg + S * k;
       const double gx = g[PG_G] * g[PG_EX], gy = g[PG_G] * g[PG_EY];

@@ -115,8 +115,10 @@ class PairCSPH : public Pair {
   // bit 3 = 2-D (z is zero for every atom of a 2-D run: no z terms),
   // bit 4 = order 1 with the step's pairs stored (summation density),
   // bit 5 = per-pair virial tally (newton off, pair_modify nofdotr, walls, per-atom stress),
-  // bit 6 = gradients(): grad rho as well (reconstruction for hllc, exact)
-  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8, F_PAIRS = 16, F_VIRIAL = 32, F_GRHO = 64 };
+  // bit 6 = gradients(): grad rho as well (reconstruction for hllc, exact),
+  // bit 7 = gradients(): more than one material, slopes from neighbours of the own material
+  enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8, F_PAIRS = 16, F_VIRIAL = 32, F_GRHO = 64,
+         F_MAT = 128 };
   template <int RECON, int SOLVER, int KERNEL, int FLAGS> void eval();
   template <int KERNEL> void density_start();
   void density_finish();

@@ -193,16 +193,38 @@ def test_tin_onto_lammps_wall_reflect_930(tmp_path):
     assert m.profile["x"].max() <= 0.0  # nothing leaked through the wall
 
 
-def test_tin_air_interface(tmp_path):
-    """A 27 GPa shock in tin crosses a tin-air interface (density ratio 6075): the run stays
-    physical, the interface moves at the free-surface velocity (~2 up = 1860 m/s, acoustic
-    estimate; measured 1893 m/s, 1.8 % above), and the air ahead is compressed, not penetrated
-    by tin beyond a few spacings (measured: 12 mixed particles of 1200; 16 with the former
-    neighbour-volume form, 8 with the u* form); bounds 3 % and 24."""
-    m = run_case("tin_air", "csph-o1-acoustic-cont", 100, cwd=tmp_path)
-    assert m.l1["u_fs"] < 0.03, m.extra
-    assert m.extra["air_rho_min"] > 0 and m.extra["air_p_max"] > 1e5, m.extra
-    assert m.extra["mixed_particles"] <= 24, m.extra
+# tin-air at 100/mm, measured (plugin of branch robust: order-2 slopes of one material):
+# L1 (rho over the tin / rho0, p / 27.09 GPa), interface velocity against the exact u* =
+# 1883.6 m/s, air shock position against the exact 186.7 um (dx = 10 um), mixed particles
+TIN_AIR = {  # method: (L1 rho, L1 p, |u_if/u* - 1|, air shock - exact (um), mixed)
+    "csph-o1-acoustic-cont": (0.01626, 0.02946, 0.0051, -6.8, 12),
+    "csph-o2-acoustic-minmod-cont": (0.00799, 0.01469, 0.0017, -9.8, 16),
+    "csph-o2-hllc-vanleer-cont": (0.00795, 0.01437, 0.0030, 1.9, 0),
+}
+
+
+@pytest.mark.parametrize("meth", list(TIN_AIR))
+def test_tin_air_interface(meth, tmp_path):
+    """A 27 GPa shock in tin crosses a tin-air interface (density ratio 6075) and the run
+    reaches the end at order 1 and 2 (order 2 stopped with a negative air energy while its
+    slopes ran across the interface).  Against the exact solution (exact/tin_air.py): the
+    interface moves at u* = 1883.6 m/s (bound 1 %), its position within half a spacing, the
+    air shock within 1.2 spacings, the air between them compressed but not beyond 1.2x the
+    exact 6.49 kg/m^3, tin and air do not interpenetrate beyond a few particles (bound 24 of
+    1200), and the tin's L1(rho), L1(p) are within 15 % of the measured values (TIN_AIR;
+    order 2 halves both against order 1)."""
+    l1_rho, l1_p, _, _, _ = TIN_AIR[meth]
+    m = run_case("tin_air", meth, 100, cwd=tmp_path)
+    e = m.extra
+    assert e["tau"] >= 0.999 * 0.15e-3 / 1860.0, e  # ran to the end
+    assert np.all(np.isfinite(m.profile["rho"])) and np.all(m.profile["rho"] > 0)
+    assert m.l1["u_fs"] < 0.01, e
+    assert abs(e["interface_x"] - e["interface_x_exact"]) < 5e-6, e
+    assert abs(e["air_shock_x"] - e["air_shock_x_exact"]) < 12e-6, e
+    assert 0.3 * 1.2 < e["air_rho_min"] and e["air_rho_max"] < 1.2 * e["air_rho_exact"], e
+    assert e["air_p_max"] > 1e5, e
+    assert e["mixed_particles"] <= 24, e
+    assert m.l1["rho"] <= 1.15 * l1_rho and m.l1["p"] <= 1.15 * l1_p, m.l1
 
 
 def test_dense_gas_into_vacuum(tmp_path):

@@ -11,9 +11,12 @@ with LAMMPS SPH):
              rho = rho0 Us/(Us - up) = 9501 kg/m^3, shock at |x| = (Us - up) t.
   tin_air    a tin flyer at 1860 m/s hits a tin target at rest whose free face touches air
              (1.2 kg/m^3, 1e5 Pa, gamma 1.4; density ratio 6075); the 27 GPa shock crosses
-             the tin-air interface, which then moves at about the free-surface velocity 2 up
-             = 1860 m/s (acoustic estimate); measured: that velocity, the interface stays sharp
-             (no interpenetration of tin and air particles), the air stays physical.
+             the tin-air interface, which then moves at the exact contact velocity u* =
+             1883.6 m/s (release isentrope of the plugin's Mie-Grueneisen tin against the air's
+             shock; exact/tin_air.py; the acoustic estimate 2 up = 1860 m/s); measured: L1
+             errors against that exact solution (rho over the tin, u, p over -0.8..0.4 mm,
+             rho_air over the air by mass), the interface position and velocity, the air
+             shock position, interpenetration of tin and air particles.
 SI units; 2-D strips periodic in y with 4 rows."""
 import numpy as np
 
@@ -169,17 +172,45 @@ def run(case, method="csph-o1-acoustic", resolution=100, support=None, nprocs=1,
                  "rho_plateau": float(np.mean(rho[core])), "rho_exact": h["rho"]}
         prof.update(rho_ex=rex, u_ex=uex, p_ex=pex)
     elif case == "tin_air":
-        tin = st["m"][order] > 10 * mats[2].mass
-        xi = float(np.max(x[tin]))  # tin front
+        from csph_vd3.exact import tin_air as exact
+        ex = exact.contact(SN, AIR, U_WALL, E_TIN)
+        tau = t - 0.5e-3 / tin_hugoniot(U_WALL)["Us"]  # since the shock reached x = 0
+        tin = m > 10 * mats[2].mass
         air = ~tin
+        # each particle against its own material's exact state (a tin particle a little
+        # beyond the exact contact is compared with the released tin, not with air)
+        xc = ex["u_star"] * tau
+        xm = np.where(tin, np.minimum(x, xc), np.maximum(x, xc * (1 + 1e-12)))
+        rex, uex, pex = exact.profile(xm, tau, SN, AIR, U_WALL, E_TIN)
+        # the tin surface: the last tin particle's centre plus half its extent along x (2-D
+        # strip, rows dx apart)
+        last = np.argmax(np.where(tin, x, -np.inf))
+        xi = float(x[last] + 0.5 * vol[last] / dx)
         # a sharp interface: no air particle behind the tin front, no tin ahead of the air
-        mixed = int(np.sum(air & (x < xi)) + np.sum(tin & (x > np.min(x[air]))))
-        extra = {"interface_x": xi, "interface_velocity": float(np.mean(u[tin][-8:])),
+        mixed = int(np.sum(air & (x < x[last])) + np.sum(tin & (x > np.min(x[air]))))
+        # the air shock: the farthest air particle compressed beyond half the exact jump
+        half = 0.5 * (AIR["rho"] + ex["rho_air"])
+        shocked = air & (rho > half)
+        xs = float(np.max(x[shocked])) if np.any(shocked) else float("nan")
+        # window: behind it the flyer's shock (at -0.94 mm at the end) and the flyer's rear
+        win = (x > -0.8e-3) & (x < 0.4e-3)
+        wt, wa = win & tin, win & air
+        u_if = float(np.mean(u[tin][-8:]))
+        errs = {"rho": l1(rho[wt], rex[wt], vol[wt]) / SN["rho0"],
+                "u": l1(u[win], uex[win], vol[win]) / ex["u_star"],
+                "p": l1(p[win], pex[win], vol[win]) / tin_hugoniot(U_WALL)["P"],
+                "rho_air": l1(rho[wa], rex[wa], m[wa]) / ex["rho_air"],
+                "u_fs": abs(u_if / ex["u_star"] - 1.0)}
+        extra = {"interface_x": xi, "interface_x_exact": ex["u_star"] * tau,
+                 "interface_velocity": u_if, "u_star_exact": ex["u_star"],
                  "u_fs_estimate": 2 * U_WALL, "mixed_particles": mixed,
-                 "air_p_max": float(np.max(p[air])), "air_rho_min": float(np.min(rho[air])),
-                 "air_p_strong_shock": 0.5 * (AIR["gamma"] + 1) * AIR["rho"]
-                 * float(np.mean(u[tin][-8:])) ** 2}
-        errs = {"u_fs": abs(extra["interface_velocity"] / (2 * U_WALL) - 1.0)}
+                 "air_shock_x": xs, "air_shock_x_exact": ex["us_air"] * tau,
+                 # in the window: the air's far end expands into vacuum
+                 "air_p_max": float(np.max(p[wa])), "air_rho_min": float(np.min(rho[wa])),
+                 "air_rho_max": float(np.max(rho[wa])), "air_rho_exact": ex["rho_air"],
+                 "air_p_exact": ex["p_air"], "tin_rho_min": float(np.min(rho[tin])),
+                 "tin_rho_released_exact": ex["rho_tin"], "tau": tau}
+        prof.update(rho_ex=rex, u_ex=uex, p_ex=pex)
     return Measurement(case, meth.name, resolution, natoms, steps, wall, errs, t, nprocs=np_,
                        process_wall=pwall, memory_mb=mem, profile=prof, extra=extra,
                        log=res.stdout if keep_log else "")
