@@ -36,6 +36,7 @@ RESOLUTIONS = {
     "sedov": (20, 30, 40, 60),
     "sedov_53": (20, 30, 40, 60),
     "tin_wall": (50, 100, 200, 400),
+    "tin_air": (50, 100, 200, 400),
     "vacuum": (50, 100, 200, 400),
 }
 ERROR_KEY = {"sedov": "R", "sedov_53": "R"}  # the quantity on the work-precision plot (default rho)
@@ -43,7 +44,7 @@ ERROR_KEY = {"sedov": "R", "sedov_53": "R"}  # the quantity on the work-precisio
 DEFAULT_METHODS = ["lammps-sph", "csph-o1-acoustic", "csph-o1-hllc", "csph-o2-acoustic-minmod",
                    "csph-o2-hllc-vanleer", "csph-o1-acoustic-cont", "csph-o2-hllc-vanleer-hadapt"]
 # Noh: gamma = 5/3 but LAMMPS sph/idealgas has gamma = 1.4 fixed; tin: no Mie-Grueneisen EOS
-CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall", "sedov_53"}
+CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall", "tin_air", "sedov_53"}
 
 
 def measure(cases, methods, out, budget):
@@ -190,7 +191,9 @@ def main():
           "", provenance(), "",
           "Cases and measures: python/csph_vd3/cases/ (riemann.py, noh.py, sedov.py, stiff.py). "
           "L1 = volume-weighted mean |f - f_exact| over the case's window; Sedov 'L1_R' is the "
-          "relative shock-radius error; tin_wall errors are normalised by rho0, 930 m/s, 27.09 GPa. "
+          "relative shock-radius error; tin_wall errors are normalised by rho0, 930 m/s, 27.09 GPa; "
+          "tin_air: rho over the tin / rho0, u / u* (1883.6 m/s), p / 27.09 GPa over -0.8..0.4 mm, "
+          "rho_air over the air by mass / 6.49 kg/m^3, u_fs = |u_interface / u* - 1|. "
           "A 'failed' row ends that method's series (finer resolutions not tried).", ""]
     for case in dict.fromkeys(r["case"] for r in rows):
         md.append(table(rows, case))

@@ -227,6 +227,32 @@ def test_tin_air_interface(meth, tmp_path):
     assert m.l1["rho"] <= 1.15 * l1_rho and m.l1["p"] <= 1.15 * l1_p, m.l1
 
 
+def test_tin_wall_summation_names_the_kernel_deficit(tmp_path):
+    """Density summation cannot represent a free surface of a solid: the kernel sum of the
+    tin strip's end particle is 5360 instead of 7290 kg/m^3 at step 0 (25 GPa of tension), the
+    particle is torn off and leaves the Mie-Grueneisen domain at step 3 (50/mm).  Fix csph
+    warns at setup, naming the count, the worst atom and the remedy, and the stop names it."""
+    with pytest.raises(RunError, match=r"non-physical state: atom \d+ at step \d+: .*kernel-deficient"):
+        run_case("tin_wall", "csph-o1-acoustic", 50, cwd=tmp_path)
+    log = (tmp_path / "log.lammps").read_text()
+    warn = [ln for ln in log.splitlines() if "WARNING: Fix csph density summation" in ln]
+    assert len(warn) == 1, warn
+    # both free ends, 4 rows, 2 particles deep at 50/mm
+    assert "kernel sum of 16 atoms" in warn[0] and "density continuity" in warn[0], warn[0]
+
+
+def test_summation_does_not_warn_for_gas_or_periodic_solid(tmp_path):
+    """The setup check concerns materials with a reference density: an ideal-gas free end
+    (vacuum expansion) and periodic tin (kernel sum within 0.6 % of the set density) run with
+    summation without the warning."""
+    from csph_vd3.cases import stiff
+    for case, meth in (("vacuum", "csph-o1-acoustic"), ("tin_rest", "csph-o1-acoustic")):
+        text, _, _ = stiff.input_text(case, stiff.get_method(meth), 20)
+        text = text.replace("run 10000", "run 10")
+        res, _, _ = stiff.run_input(text, cwd=tmp_path)
+        assert "density summation" not in res.stdout, case
+
+
 def test_dense_gas_into_vacuum(tmp_path):
     """Ideal gas expanding into vacuum from a free end runs to t = 0.15 with physical states,
     with an error in the fan within 15 % of the table (VACUUM_L1)."""
