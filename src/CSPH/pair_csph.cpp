@@ -312,6 +312,11 @@ void PairCSPH::compute(int eflag, int vflag)
     if (kernel == WENDLAND_C4) CSPH_SUM(WENDLAND_C4);
     if (kernel == CUBIC) CSPH_SUM(CUBIC);
 #undef CSPH_SUM
+    if (!walls.empty()) {
+      if (kernel == WENDLAND_C2) wall_density<WENDLAND_C2>();
+      if (kernel == WENDLAND_C4) wall_density<WENDLAND_C4>();
+      if (kernel == CUBIC) wall_density<CUBIC>();
+    }
     density_finish();
   }
 
@@ -881,6 +886,52 @@ void PairCSPH::wall_virial(int a, double fr, double dx, double dy, double dz)
     for (int k = 0; k < 6; k++) virial[k] += v[k];
   if (vflag_atom && (force->newton_pair || a < atom->nlocal))
     for (int k = 0; k < 6; k++) vatom[a][k] += v[k];
+}
+
+/* ----------------------------------------------------------------------
+   summation density next to rigid walls: the mirror images of a particle and of its
+   neighbours belong to its kernel sum, as they take part in its pair terms; without them the
+   particles at a wall sum to ~0.75 of the density (Mie-Grueneisen tin at 50/mm: 5467 instead
+   of 7290 kg/m^3, torn off the wall at step 2). Fixed h (summation forbids h adaptive).
+------------------------------------------------------------------------- */
+
+template <int KERNEL> void PairCSPH::wall_density()
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int newton = force->newton_pair;
+  double *rho = hub->rho_eval();
+  auto w_image = [&](int a, int b, const Wall &w) {
+    const int ta = type[a], tb = type[b];
+    double d[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
+    d[w.dim] = 2.0 * w.coord - x[b][w.dim] - x[a][w.dim];
+    const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (rsq >= cutsq[ta][tb]) return 0.0;
+    return wnorm[ta][tb] * Kernel<KERNEL>::f(std::sqrt(rsq) * hinv[ta][tb]);
+  };
+  for (const auto &w : walls) {
+    const double reach = cutforce;
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const double di = -w.side * (x[i][w.dim] - w.coord);
+      if (di >= reach) continue;
+      const double mi = rmass ? rmass[i] : mass[type[i]];
+      rho[i] += mi * w_image(i, i, w);
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dj = -w.side * (x[j][w.dim] - w.coord);
+        if (di + dj >= reach) continue;
+        // |x_i - x_j'| = |x_j - x_i'|: one kernel value for both
+        const double wij = w_image(i, j, w);
+        rho[i] += (rmass ? rmass[j] : mass[type[j]]) * wij;
+        if (newton || j < nlocal) rho[j] += mi * wij;
+      }
+    }
+  }
 }
 
 template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()

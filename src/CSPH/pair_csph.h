@@ -106,6 +106,7 @@ class PairCSPH : public Pair {
   };
   std::vector<Wall> walls;
   template <int SOLVER, int KERNEL, int FLAGS> void wall_terms();
+  template <int KERNEL> void wall_density();    // mirror images in the summation density
   void wall_virial(int a, double fr, double dx, double dy, double dz);
   using WallLoop = void (PairCSPH::*)();
   WallLoop select_wall_loop(bool energy) const;

@@ -141,3 +141,71 @@ run 100
     assert "wall" not in again.split("read_restart")[1].split("fix w")[0]
     vmax = max(max(abs(r["c_vmin"]), abs(r["c_vmax"])) for r in res.thermo[-1])
     assert vmax < 1e-12, vmax
+
+
+TIN_CHANNEL = """
+units si
+dimension 2
+atom_style atomic
+boundary f p p
+variable dx equal 1.0e-5
+lattice sq $(v_dx) origin 0.5 0.5 0.0
+region box block 0 $(40*v_dx) 0 $(4*v_dx) -5e-6 5e-6 units box
+create_box 1 box
+create_atoms 1 box
+mass 1 $(7290*v_dx^2)
+fix hub all csph density {density}
+fix eos all csph/eos 1 mie/gruneisen 7290.0 2610.0 1.49 2.3
+set type 1 d_csph_rho 7290.0
+set type 1 d_csph_e 1.0
+pair_style csph solver acoustic order 1 wall xlo 0.0 wall xhi $(40*v_dx)
+pair_coeff * * $(1.6*v_dx)
+neighbor $(0.8*v_dx) bin
+neigh_modify every 1 delay 0 check yes
+fix w all wall/reflect xlo EDGE xhi EDGE
+compute r all property/atom d_csph_rho vx
+compute rmin all reduce min c_r[1]
+compute rmax all reduce max c_r[1]
+compute vmax all reduce max c_r[2]
+compute vmin all reduce min c_r[2]
+thermo_style custom step c_rmin c_rmax c_vmin c_vmax
+thermo_modify format float %.17g
+thermo 100
+run 1000
+"""
+
+
+@pytest.mark.parametrize("density", ["summation", "continuity"])
+def test_csph_mirror_wall_tin_at_rest(run, density):
+    """Mie-Grueneisen tin at rest between two mirror walls (pair csph wall), no free surface:
+    the density is uniform to round-off and the tin stays at rest for 1000 steps with either
+    density.  With summation the wall images belong to the kernel sum; before they did, the
+    wall rows summed to 5360 instead of 7320 kg/m^3 (a 25 GPa tension) and were torn off."""
+    res = run(TIN_CHANNEL.format(density=density))
+    assert res.ok, res.stdout[-2000:]
+    assert "WARNING: Fix csph density summation" not in res.stdout
+    rows = res.thermo[-1]
+    for r in rows:
+        assert r["c_rmax"] - r["c_rmin"] < 1e-10 * r["c_rmax"], r
+        assert max(abs(r["c_vmin"]), abs(r["c_vmax"])) < 1e-9 * 2610.0, r
+
+
+def test_csph_mirror_wall_summation_newton_and_ranks(run):
+    """Hot tin (left half, e = 1e5 J/kg, +1.7 GPa) against cold tin in a closed channel
+    between mirror walls, summation density (the wall images in the kernel sum), compressed
+    1 % through the mass so all pressures stay positive: newton on, newton off and 2 ranks
+    give the same thermo to round-off, and the hot side expands into the cold one."""
+    text = TIN_CHANNEL.format(density="summation").replace(
+        "mass 1 $(7290*v_dx^2)", "mass 1 $(1.01*7290*v_dx^2)").replace(
+        "set type 1 d_csph_e 1.0", "set type 1 d_csph_e 1.0\n"
+        "region hot block EDGE $(20*v_dx) EDGE EDGE EDGE EDGE units box\n"
+        "set region hot d_csph_e 1.0e5").replace("run 1000", "run 200")
+    out = []
+    for nprocs, newton in ((1, "on"), (1, "off"), (2, "on")):
+        res = run(f"newton {newton}\n" + text, nprocs=nprocs)
+        assert res.ok, res.stdout[-2000:]
+        out.append(np.array([[r[k] for k in ("c_rmin", "c_rmax", "c_vmin", "c_vmax")]
+                             for r in res.thermo[-1]]))
+    for other in out[1:]:
+        assert np.allclose(other, out[0], rtol=1e-9, atol=1e-9 * 2610.0)
+    assert out[0][-1][3] > 10.0  # the hot side moves into the cold one
