@@ -200,7 +200,10 @@ TIN_AIR = {  # method: (L1 rho, L1 p, |u_if/u* - 1|, air shock - exact (um), mix
     "csph-o1-acoustic-cont": (0.01626, 0.02946, 0.0051, -6.8, 12),
     "csph-o2-acoustic-minmod-cont": (0.00799, 0.01469, 0.0017, -9.8, 16),
     "csph-o2-hllc-vanleer-cont": (0.00795, 0.01437, 0.0030, 1.9, 0),
+    "csph-o2-impedance-minmod-cont": (0.00797, 0.01492, 0.0016, 0.9, 8),
 }
+# solvers: acoustic, impedance and hllc take any EOS; exact needs ideal or stiffened gas for
+# every type and refuses Mie-Grueneisen tin
 
 
 @pytest.mark.parametrize("meth", list(TIN_AIR))
