@@ -166,14 +166,16 @@ def test_tin_at_rest_stays_at_rest(tmp_path):
     assert m.extra["max_rel_rho_change"] <= 1e-9, m.extra
 
 
-@pytest.mark.parametrize("meth", ["csph-o1-acoustic-cont", "csph-o2-acoustic-minmod-cont"])
+@pytest.mark.parametrize("meth", ["csph-o1-acoustic-cont", "csph-o2-acoustic-minmod-cont",
+                                  "csph-o2-hllc-vanleer-cont"])
 def test_tin_onto_rigid_wall_930(meth, tmp_path):
     """Tin at 930 m/s onto a rigid wall (mirror-symmetric impact), 100 particles/mm, continuity
     density (summation halves rho at the free ends and leaves the Mie-Grueneisen domain):
     runs to the end; shocked pressure and density against the Hugoniot (27.09 GPa, 9501
     kg/m^3).  Measured at 100/mm with the kernel-sum-rate continuity: P 27.02 (o1) / 27.03 (o2)
     GPa, 0.3 % / 0.2 % low; rho 9468 / 9489, 0.4 % / 0.1 % low (the former neighbour-volume
-    form: 26.96 / 26.83 GPa; the u* continuity 5 % / 1.7 % low).  Tolerances 3 % and 1.5 %."""
+    form: 26.96 / 26.83 GPa; the u* continuity 5 % / 1.7 % low); o2 hllc van Leer 27.03 GPa,
+    9491 kg/m^3, L1(rho) 0.0042.  Tolerances 3 % and 1.5 %."""
     m = run_case("tin_wall", meth, 100, cwd=tmp_path)
     _physical(m, solid=True)
     assert abs(m.extra["P_plateau"] / m.extra["P_exact"] - 1.0) < 0.03, m.extra
