@@ -241,6 +241,13 @@ void FixCSPH::init()
         m = material_type_[u];
     material_type_[t] = m ? m : ++nmaterial;
   }
+  if (nmaterial > 1 && comm->me == 0) {
+    std::string map;
+    for (int t = 1; t <= ntypes; t++)
+      if (material_type_[t]) map += fmt::format(" {}:{}", t, material_type_[t]);
+    utils::logmesg(lmp, "CSPH: {} materials (type:material{}); order-2 slopes stay within "
+                        "a material\n", nmaterial, map);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

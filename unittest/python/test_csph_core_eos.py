@@ -155,3 +155,59 @@ def test_tin_at_rest_stays_at_rest(run, tmp_path, pair):
     vmax = max(max(abs(r[k]) for k in ("c_vmax[1]", "c_vmax[2]", "c_vmin[1]", "c_vmin[2]")) for r in rows)
     print("max spurious speed", vmax, "m/s")
     assert vmax <= 1e-6 * SN["c0"], vmax
+
+
+MATERIALS_DECK = """
+units lj
+dimension 2
+atom_style atomic
+boundary p p p
+lattice sq 1.0 origin 0.5 0.5 0.0
+region box block 0 16 0 16 -0.5 0.5 units box
+create_box 2 box
+create_atoms 1 box
+set group all type/fraction 2 0.3 1234
+mass 1 1.0
+mass 2 2.0
+velocity all create 0.3 4928459 dist gaussian units box
+velocity all set NULL NULL 0.0 units box
+fix hub all csph
+{eos}
+set type 1 d_csph_rho 1.0
+set type 2 d_csph_rho 2.0
+set type 1 d_csph_e 2.5
+set type 2 d_csph_e 1.0
+pair_style csph solver hllc order 2 limiter vanleer
+pair_coeff * * 1.2
+neighbor 0.4 bin
+compute tot all csph/totals
+thermo_style custom step c_tot[*]
+thermo_modify format float %.17g
+thermo 10
+run 30
+"""
+
+
+def test_order2_slopes_per_material(run):
+    """Order-2 slopes sum over the particle's own material (the tin-air interface test in
+    test_csph_verification.py shows why).  Types with one EOS model and its coefficients are
+    one material whether one fix or two give it: the two decks run bit-identically.  Two
+    materials (gamma 1.4 and 5/3) mixed on a lattice: mass, momentum and total energy
+    conserved to round-off and newton on / off equal to round-off with the per-material
+    slopes."""
+    one = run(MATERIALS_DECK.format(eos="fix eos all csph/eos 1*2 ideal/gas 1.4"))
+    two = run(MATERIALS_DECK.format(eos="fix e1 all csph/eos 1 ideal/gas 1.4\n"
+                                        "fix e2 all csph/eos 2 ideal/gas 1.4"))
+    mixed = MATERIALS_DECK.format(eos="fix e1 all csph/eos 1 ideal/gas 1.4\n"
+                                      "fix e2 all csph/eos 2 ideal/gas 1.6666666666666667")
+    on, off = run(mixed), run("newton off\n" + mixed)
+    rows = []
+    for res in (one, two, on, off):
+        assert res.ok, res.stdout[-2000:]
+        assert "2 materials" in res.stdout or res is one or res is two
+        rows.append(np.array([[v for k, v in r.items() if k != "Step"] for r in res.thermo[-1]]))
+    assert np.array_equal(rows[0], rows[1])
+    keep = [0, 1, 2, 3, 6]  # csph/totals: mass, momentum, total energy
+    first, last = rows[2][0], rows[2][-1]
+    assert np.allclose(last[keep], first[keep], rtol=1e-12, atol=1e-14), (first, last)
+    assert np.allclose(rows[3], rows[2], rtol=1e-10, atol=1e-14)
