@@ -312,6 +312,11 @@ void PairCSPH::compute(int eflag, int vflag)
     if (kernel == WENDLAND_C4) CSPH_SUM(WENDLAND_C4);
     if (kernel == CUBIC) CSPH_SUM(CUBIC);
 #undef CSPH_SUM
+    if (!walls.empty()) {
+      if (kernel == WENDLAND_C2) wall_density<WENDLAND_C2>();
+      if (kernel == WENDLAND_C4) wall_density<WENDLAND_C4>();
+      if (kernel == CUBIC) wall_density<CUBIC>();
+    }
     density_finish();
   }
 
@@ -349,10 +354,12 @@ void PairCSPH::compute(int eflag, int vflag)
   if (order == 2) {
     if (!hub->summation()) CSPH_GK(collect_pairs);
     const bool grho = solver == HLLC || solver == EXACT;
+#define CSPH_GM(F) (hub->materials() > 1 ? gradients<F | F_MAT>() : gradients<F>())
     if (dimension == 2)
-      grho ? gradients<F_2D | F_GRHO>() : gradients<F_2D>();
+      grho ? CSPH_GM(F_2D | F_GRHO) : CSPH_GM(F_2D);
     else
-      grho ? gradients<F_GRHO>() : gradients<0>();
+      grho ? CSPH_GM(F_GRHO) : CSPH_GM(0);
+#undef CSPH_GM
   }
 #undef CSPH_GK
 #undef CSPH_G
@@ -404,6 +411,7 @@ void PairCSPH::density_finish()
     comm->reverse_comm(this, 1);
   }
   double *rs = hub->rho();
+  hub->check_summation(rho);
   for (int i = 0; i < nlocal; i++) rs[i] = rho[i];
   hub->eos_local(rho, hub->e_eval());
   hub->comm_state();
@@ -544,7 +552,10 @@ template <int KERNEL, int FLAGS, int OUT> void PairCSPH::collect_pairs()
 }
 
 /* ----------------------------------------------------------------------
-   particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of P, v (and rho)
+   particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of P, v (and rho).
+   With several materials (F_MAT) only neighbours of the particle's own material count: a
+   slope taken across a material interface carries the other material's state into this one
+   (tin's GPa into air next to it, whose reconstructed pressure then sets P* of the pair)
 ------------------------------------------------------------------------- */
 
 template <int FLAGS> void PairCSPH::gradients()
@@ -553,6 +564,9 @@ template <int FLAGS> void PairCSPH::gradients()
   constexpr bool RHO = (FLAGS & F_GRHO) != 0;
   constexpr int NG = ngrad_of(D3, RHO);
   constexpr int S = PG_STRIDE;
+  constexpr bool MAT = (FLAGS & F_MAT) != 0;
+  const int *type = atom->type;
+  const int *mat = hub->material_type().data();
   // offsets: grad P, symmetric grad v, grad rho
   constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
   const int nlocal = atom->nlocal;
@@ -572,8 +586,11 @@ template <int FLAGS> void PairCSPH::gradients()
     const double *pg = pair_geom.data() + S * pair_off[ii];
     const int n = pair_off[ii + 1] - pair_off[ii];
     double gi[NG] = {0.0};
+    const int mati = MAT ? mat[type[i]] : 0;
     for (int k = 0; k < n; k++) {
       const int j = jl[k];
+      if constexpr (MAT)
+        if (mat[type[j]] != mati) continue;
       // G e = grad_i W_ij, e = (x_j - x_i)/r
       const double *g = pg + S * k;
       const double gr = g[PG_G] * g[PG_RINV];
@@ -870,6 +887,52 @@ void PairCSPH::wall_virial(int a, double fr, double dx, double dy, double dz)
     for (int k = 0; k < 6; k++) virial[k] += v[k];
   if (vflag_atom && (force->newton_pair || a < atom->nlocal))
     for (int k = 0; k < 6; k++) vatom[a][k] += v[k];
+}
+
+/* ----------------------------------------------------------------------
+   summation density next to rigid walls: the mirror images of a particle and of its
+   neighbours belong to its kernel sum, as they take part in its pair terms; without them the
+   particles at a wall sum to ~0.75 of the density (Mie-Grueneisen tin at 50/mm: 5467 instead
+   of 7290 kg/m^3, torn off the wall at step 2). Fixed h (summation forbids h adaptive).
+------------------------------------------------------------------------- */
+
+template <int KERNEL> void PairCSPH::wall_density()
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int newton = force->newton_pair;
+  double *rho = hub->rho_eval();
+  auto w_image = [&](int a, int b, const Wall &w) {
+    const int ta = type[a], tb = type[b];
+    double d[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
+    d[w.dim] = 2.0 * w.coord - x[b][w.dim] - x[a][w.dim];
+    const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (rsq >= cutsq[ta][tb]) return 0.0;
+    return wnorm[ta][tb] * Kernel<KERNEL>::f(std::sqrt(rsq) * hinv[ta][tb]);
+  };
+  for (const auto &w : walls) {
+    const double reach = cutforce;
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const double di = -w.side * (x[i][w.dim] - w.coord);
+      if (di >= reach) continue;
+      const double mi = rmass ? rmass[i] : mass[type[i]];
+      rho[i] += mi * w_image(i, i, w);
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dj = -w.side * (x[j][w.dim] - w.coord);
+        if (di + dj >= reach) continue;
+        // |x_i - x_j'| = |x_j - x_i'|: one kernel value for both
+        const double wij = w_image(i, j, w);
+        rho[i] += (rmass ? rmass[j] : mass[type[j]]) * wij;
+        if (newton || j < nlocal) rho[j] += mi * wij;
+      }
+    }
+  }
 }
 
 template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
