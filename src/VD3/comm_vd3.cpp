@@ -81,6 +81,10 @@ void CommVD3::check_styles()
     error->all(FLERR, "Fix srd needs comm_style brick, not vd3");
   if (modify->get_fix_by_style("^balance$").size())
     error->all(FLERR, "Fix balance cannot be used with vd3: use fix vd3/balance");
+  // NPairMultiOld reads the stencil distance of an atom's own bin, which NStencilMultiOld
+  // never sets: whether it keeps the pairs in that bin depends on the heap
+  if (neighbor->style == Neighbor::MULTI_OLD)
+    error->all(FLERR, "Neighbor style multi/old is not supported with vd3: use bin or multi");
 }
 
 /* ---------------------------------------------------------------------- */

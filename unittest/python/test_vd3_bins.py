@@ -83,14 +83,20 @@ def test_second_bin_grid_of_a_custom_cutoff_list(run, tmp_path):
 
 @pytest.mark.parametrize("style", ["multi", "nsq"])
 def test_other_neighbor_styles(run, tmp_path, style):
-    """multi: a bin grid per collection; nsq: no bins (nothing to place). Not multi/old: in
-    LAMMPS 4Feb2025 NPairMultiOld reads the stencil distance of the central bin, which
-    NStencilMultiOld never sets (valgrind: uninitialised value), so whether it keeps the
-    pairs of an atom's own bin depends on the heap (it loses some under vd3 on 2 ranks, not
-    under valgrind)"""
+    """multi: a bin grid per collection; nsq: no bins (nothing to place)"""
     base, dim, L = DECKS["lj2d"]
     base = base.replace("neighbor 0.3 bin", f"neighbor 0.3 {style}")
     compare(run, tmp_path, base, strips(2, dim, L), 2)
+
+
+def test_multi_old_refused(run, tmp_path):
+    """in LAMMPS 4Feb2025 NPairMultiOld reads the stencil distance of an atom's own bin,
+    which NStencilMultiOld never sets (valgrind: uninitialised value), so whether it keeps the
+    pairs in that bin depends on the heap (under vd3 on 2 ranks it lost 181 of 8000)"""
+    base = LJ_2D.replace("neighbor 0.3 bin", "neighbor 0.3 multi/old")
+    res = run(base + "vd3\nrun 0\n", nprocs=2)
+    assert not res.ok
+    assert "Neighbor style multi/old is not supported with vd3: use bin or multi" in res.stdout
 
 
 def test_box_not_at_the_origin(run, tmp_path):
