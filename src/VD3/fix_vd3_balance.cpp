@@ -29,7 +29,7 @@ using namespace FixConst;
 
 FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), measure(COUNT), power(0), scale_distance(0), face_area(0), niter(1), ninitial(0), nlloyd(0),
-    initial_done(0), ngrid(0), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.0), compact(0.0), cap(0.25), gain(0.25), ivar(-1),
+    initial_done(0), ngrid(0), grid_last(1), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.0), compact(0.0), cap(0.25), gain(0.25), ivar(-1),
     imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0),
     work_last(0.0), wall_last(0.0), pending(0), cellfp(nullptr)
 {
@@ -374,37 +374,62 @@ void FixVD3Balance::rebalance()
   }
   drift[0] = drift[1] = drift[2] = 0.0;
   std::vector<double> all(8 * nprocs), frac(3 * nprocs), weights(nprocs);
-  if (ngrid && niter > 1 && !power) {
-    // the gather and the load grid in one reduction to rank 0 (my slot, zeros elsewhere),
-    // which makes the move and its iterations alone (no collective in them) and sends the
-    // result: two collectives per move, and the other ranks wait instead of repeating the work
+  const bool usegrid = ngrid && niter > 1 && !power;
+  if (usegrid && grid_last) {
+    // the last move balanced, so this one likely does too: the gather and the load grid in
+    // one reduction to rank 0 (my slot, zeros elsewhere)
     std::vector<double> buf;
     fill_grid(buf, 8 * nprocs, 0);
     std::copy(mine, mine + 8, buf.begin() + 8 * comm->me);
     MPI_Reduce(comm->me ? buf.data() : MPI_IN_PLACE, buf.data(), buf.size(), MPI_DOUBLE, MPI_SUM,
                0, world);
-    std::vector<double> out(4 * nprocs + 1);
-    if (comm->me == 0) {
-      grid.collect(buf.data() + 8 * nprocs);
-      std::copy(buf.begin(), buf.begin() + 8 * nprocs, all.begin());
-      move(all, frac, weights);
-      std::copy(frac.begin(), frac.end(), out.begin());
-      std::copy(weights.begin(), weights.end(), out.begin() + 3 * nprocs);
-      out[4 * nprocs] = imbalance;
-    }
-    MPI_Bcast(out.data(), out.size(), MPI_DOUBLE, 0, world);
-    std::copy(out.begin(), out.begin() + 3 * nprocs, frac.begin());
-    std::copy(out.begin() + 3 * nprocs, out.begin() + 4 * nprocs, weights.begin());
-    imbalance = out[4 * nprocs];
+    if (comm->me == 0) std::copy(buf.begin(), buf.begin() + 8 * nprocs, all.begin());
+    grid_move(buf, 8 * nprocs, all, frac, weights);
   } else {
     MPI_Allgather(mine, 8, MPI_DOUBLE, all.data(), 8, MPI_DOUBLE, world);
-    move(all, frac, weights);
+    double lsum = 0.0, lmax = 0.0;
+    for (int p = 0; p < nprocs; p++) lsum += all[8 * p], lmax = std::max(lmax, all[8 * p]);
+    // a move within thresh needs no grid
+    if (usegrid && (lsum > 0.0 ? lmax * nprocs / lsum : 1.0) > thresh) {    // as in move()
+      std::vector<double> buf;
+      fill_grid(buf, 0, 0);
+      MPI_Reduce(comm->me ? buf.data() : MPI_IN_PLACE, buf.data(), buf.size(), MPI_DOUBLE,
+                 MPI_SUM, 0, world);
+      grid_move(buf, 0, all, frac, weights);
+    } else
+      move(all, frac, weights);
   }
+  grid_last = imbalance > thresh;    // the same on every rank
   c->set_generators(frac, weights);
 
   pending = 1;
   nrebalance += 1.0;
   cost += platform::walltime() - t0;
+}
+
+/* ----------------------------------------------------------------------
+   rank 0 makes the move and all its iterations alone on the reduced grid (from offset on in
+   buf; no collective in them) and sends the result: the other ranks wait instead of building
+   the same trial cells
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::grid_move(const std::vector<double> &buf, int offset,
+                              const std::vector<double> &all, std::vector<double> &frac,
+                              std::vector<double> &weights)
+{
+  const int nprocs = comm->nprocs;
+  std::vector<double> out(4 * nprocs + 1);
+  if (comm->me == 0) {
+    grid.collect(buf.data() + offset);
+    move(all, frac, weights);
+    std::copy(frac.begin(), frac.end(), out.begin());
+    std::copy(weights.begin(), weights.end(), out.begin() + 3 * nprocs);
+    out[4 * nprocs] = imbalance;
+  }
+  MPI_Bcast(out.data(), out.size(), MPI_DOUBLE, 0, world);
+  std::copy(out.begin(), out.begin() + 3 * nprocs, frac.begin());
+  std::copy(out.begin() + 3 * nprocs, out.begin() + 4 * nprocs, weights.begin());
+  imbalance = out[4 * nprocs];
 }
 
 /* ----------------------------------------------------------------------
@@ -607,6 +632,10 @@ void FixVD3Balance::fill_grid(std::vector<double> &buf, int offset, int unit)
 {
   CommVD3 *c = vd3();
   grid.setup(c->box(), comm->nprocs, ngrid, c->slab);
+  // every move reduces the whole grid: refuse one that would not fit a message
+  if (grid.size() > (1L << 24))
+    error->all(FLERR, "Fix vd3/balance grid {} needs {} values per move for {} ranks: use a "
+               "smaller grid or grid 0", ngrid, grid.size(), comm->nprocs);
   buf.assign(offset + grid.size(), 0.0);
   std::vector<double> wat;
   atom_weights(wat, unit);

@@ -38,7 +38,8 @@ class FixVD3Balance : public Fix {
  private:
   enum { COUNT, PAIRS, TIME, VARIABLE };
   int nevery, measure, power, scale_distance, face_area, niter, ninitial, nlloyd, initial_done;
-  int ngrid;    // bins across a mean cell for the trial loads (0: from the atoms)
+  int ngrid;        // bins across a mean cell for the trial loads (0: from the atoms)
+  int grid_last;    // the last move balanced: reduce the grid with the gather
   double local_load_last;
   double sigma, flow, thresh, compact, cap, gain;
   std::string varname, cellfile;
@@ -51,6 +52,8 @@ class FixVD3Balance : public Fix {
   int balance_shift(const VD3::Cell &, int, const std::vector<double> &, double *, double &);
   void atom_weights(std::vector<double> &, int);
   void move(const std::vector<double> &, std::vector<double> &, std::vector<double> &);
+  void grid_move(const std::vector<double> &, int, const std::vector<double> &,
+                 std::vector<double> &, std::vector<double> &);
   void iterate(std::vector<double> &, const std::vector<double> &, int, int,
                const std::vector<double> *bias = nullptr);
   void fill_grid(std::vector<double> &, int, int);

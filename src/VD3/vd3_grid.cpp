@@ -42,7 +42,7 @@ void LoadGrid::setup(const Box &b, int ngen, int nper, int slab)
 
 void LoadGrid::add(double *buf, const double *x, double w) const
 {
-  int idx = 0, mul = 1;
+  long idx = 0, mul = 1;
   double xw[3];
   for (int k = 0; k < 3; k++) {
     if (!axis[k]) continue;
@@ -53,7 +53,7 @@ void LoadGrid::add(double *buf, const double *x, double w) const
     idx += i * mul;
     mul *= nb[k];
   }
-  double *p = buf + (long) stride * idx;
+  double *p = buf + stride * idx;
   p[0] += w;
   p[1] += 1.0;
   int s = 2;
@@ -66,8 +66,8 @@ void LoadGrid::add(double *buf, const double *x, double w) const
 void LoadGrid::collect(const double *sum)
 {
   reps.clear();
-  for (int b = 0; b < nbin; b++) {
-    const double *p = sum + (long) stride * b;
+  for (long b = 0; b < nbin; b++) {
+    const double *p = sum + stride * b;
     if (p[1] <= 0.0) continue;
     Rep r;
     r.w = p[0];

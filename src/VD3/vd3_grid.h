@@ -25,7 +25,7 @@ namespace VD3 {
     // nper bins across a mean cell width (box volume / ngen) on the axes the generators move
     // along (not z in 2-d, not the slab axis)
     void setup(const Box &b, int ngen, int nper, int slab);
-    int size() const { return nbin * stride; }    // doubles in the summed grid
+    long size() const { return nbin * stride; }    // doubles in the summed grid
     // add one atom (stored position, unwrapped or not) of load w to a grid buffer
     void add(double *buf, const double *x, double w) const;
     // occupied bins of the summed grid
@@ -49,7 +49,8 @@ namespace VD3 {
       double w, n, c[3];    // load, atom count, centroid of the bin's atoms
     };
     Box box;
-    int nb[3] = {1, 1, 1}, axis[3] = {0, 0, 0}, nbin = 0, stride = 2;
+    int nb[3] = {1, 1, 1}, axis[3] = {0, 0, 0};
+    long nbin = 0, stride = 2;
     double bw[3] = {1.0, 1.0, 1.0};
     std::vector<Rep> reps;
     int split(int ngen, const double *gen, const double *pw, const Rep &r, int &j, double &f,
