@@ -89,6 +89,15 @@ def test_other_neighbor_styles(run, tmp_path, style):
     compare(run, tmp_path, base, strips(2, dim, L), 2)
 
 
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_ghost_cutoff_beyond_half_the_box(run, tmp_path, nprocs):
+    """a communication cutoff of 0.55 L: ghosts shifted by up to two box lengths, reaching
+    2L + 0.55 L and -0.55 L"""
+    base, dim, L = DECKS["lj2d"]
+    base = base.replace("neighbor 0.3 bin", f"neighbor 0.3 bin\ncomm_modify cutoff {0.55 * L}")
+    compare(run, tmp_path, base, strips(nprocs, dim, L), nprocs)
+
+
 def test_multi_old_refused(run, tmp_path):
     """in LAMMPS 4Feb2025 NPairMultiOld reads the stencil distance of an atom's own bin,
     which NStencilMultiOld never sets (valgrind: uninitialised value), so whether it keeps the
