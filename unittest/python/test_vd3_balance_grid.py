@@ -33,6 +33,24 @@ def test_grid_static_bunched_start_reaches_balance(run, tmp_path, ngrid):
     assert res.thermo[-1][-1]["PotEng"] == pytest.approx(res.thermo[-1][0]["PotEng"], abs=1e-12)
 
 
+def test_grid_of_single_atom_bins_is_exact(run, tmp_path):
+    # bins of at most one atom (fcc solid at rest, grid 12: 20^3 bins 0.67 wide, diagonal 1.16,
+    # nearest neighbours 1.19 apart) are not split and their centroid is the atom: the estimated trial loads are
+    # the exact ones and the grid's error is zero, so the rebalancing history (imbalance and
+    # migration at every move) is that of the trial loads from the atoms, move for move
+    hist = {}
+    for opt in ("", "grid 12"):
+        cwd = tmp_path / (opt.replace(" ", "") or "exact")
+        cwd.mkdir()
+        (cwd / "gens.txt").write_text(BUNCHED_4)
+        res = run(balanced_run(LJ_SOLID, f"iterations 5 {opt}", thermo="f_b f_b[2] f_b[5]",
+                               steps=200), nprocs=4, cwd=cwd)
+        assert res.ok, res.stdout[-3000:]
+        hist[opt] = [(r["f_b"], r["f_b[2]"]) for r in res.thermo[-1]]
+    assert hist["grid 12"] == hist[""]
+    assert hist[""][0][0] > 1.2 and hist[""][-1][0] <= 1.05
+
+
 def test_grid_setup_moves_balance_before_step_one(run, tmp_path):
     # the setup moves and Lloyd steps of a bunched 2-d start on the grid alone (one reduction):
     # the exact count at step 0 is balanced like the exact path's, and it migrates once
