@@ -7,7 +7,7 @@ import json
 import pytest
 
 from csph_vd3.vd3_static import BUNCHED_2D_8, LJ_SOLID, LJ_WALLS_2D, balanced_run
-from vd3_inputs import BUNCHED_4, LJ_2D, THERMO, assert_rebalanced_like_brick
+from vd3_inputs import BUNCHED_4, LJ_2D, LJ_MELT, THERMO, assert_rebalanced_like_brick
 
 
 def _history(res):
@@ -98,6 +98,16 @@ def test_grid_rebalancing_keeps_thermo(run, tmp_path, nprocs):
         run, tmp_path, LJ_2D, "vd3 init random 5",
         "fix b all vd3/balance 10 sigma 0.7 scale distance gain 0.5 iterations 5 initial 20 "
         "lloyd 10 thresh 1.02 compact 0.15 faces area grid 8", THERMO, 2e-8, nprocs=nprocs)
+
+
+def test_grid_quasi_2d_slab_keeps_thermo(run, tmp_path):
+    # 3-d melt in a thin slab, generators in the mid-plane (vd3 slab z): the grid has no bins
+    # along z, setup moves, Lloyd steps and iterations on it; thermo = brick, atoms owned once
+    base = LJ_MELT.replace("region box block 0 6 0 6 0 6", "region box block 0 8 0 8 0 2")
+    assert_rebalanced_like_brick(
+        run, tmp_path, base, "vd3 init random 21 slab z",
+        "fix b all vd3/balance 25 sigma 0.7 scale distance gain 0.5 iterations 5 initial 20 "
+        "lloyd 5 thresh 1.02 grid 8", THERMO, 1e-8)
 
 
 @pytest.mark.parametrize("value", ["-1", "65"])
