@@ -42,9 +42,13 @@ RESOLUTIONS = {
 ERROR_KEY = {"sedov": "R", "sedov_53": "R"}  # the quantity on the work-precision plot (default rho)
 # CSPH names: summation density unless -cont (continuity) or -hadapt (continuity + per-particle h)
 DEFAULT_METHODS = ["lammps-sph", "csph-o1-acoustic", "csph-o1-hllc", "csph-o2-acoustic-minmod",
-                   "csph-o2-hllc-vanleer", "csph-o1-acoustic-cont", "csph-o2-hllc-vanleer-hadapt"]
+                   "csph-o2-hllc-vanleer", "csph-o1-acoustic-cont", "csph-o2-hllc-vanleer-hadapt",
+                   "csph-o1-impedance", "csph-o2-impedance-minmod", "csph-o1-exact",
+                   "csph-o2-exact-vanleer"]
 # Noh: gamma = 5/3 but LAMMPS sph/idealgas has gamma = 1.4 fixed; tin: no Mie-Grueneisen EOS
 CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall", "tin_air", "sedov_53"}
+# the exact solver is for ideal and stiffened gases: pair csph refuses it with Mie-Grueneisen
+IDEAL_GAS_ONLY = {"tin_wall", "tin_air"}
 
 
 def measure(cases, methods, out, budget):
@@ -54,6 +58,8 @@ def measure(cases, methods, out, budget):
     for case in cases:
         for meth in methods:
             if meth == "lammps-sph" and case in CSPH_ONLY:
+                continue
+            if "-exact" in meth and case in IDEAL_GAS_ONLY:
                 continue
             for res in RESOLUTIONS[case]:
                 if time.time() - t_start > budget:
