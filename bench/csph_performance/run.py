@@ -43,6 +43,7 @@ METHODS = {  # name: (solver, order, limiter, density)
     "csph-o1-hllc-cont": ("hllc", 1, None, "continuity"),
     "csph-o2-acoustic-minmod-cont": ("acoustic", 2, "minmod", "continuity"),
     "csph-o2-hllc-vanleer": ("hllc", 2, "vanleer", "summation"),
+    "csph-o2-hllc-vanleer-cont": ("hllc", 2, "vanleer", "continuity"),
 }
 
 
