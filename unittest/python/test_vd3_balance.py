@@ -5,7 +5,7 @@ import pytest
 
 from csph_vd3.vd3_static import BUNCHED_2D_8, LJ_SOLID, LJ_WALLS_2D, balanced_run
 from vd3_inputs import (BUNCHED_4, LJ_2D, LJ_MELT, SPH_THERMO, SPH_TUBE, THERMO,
-                        assert_rebalanced_like_brick, assert_same_thermo, bunched, eam_input,
+                        assert_bunched_2d_walls_8ranks_balance, assert_rebalanced_like_brick, assert_same_thermo, bunched, eam_input,
                         read_tags, tag_dump)
 
 def _history(res):
@@ -28,17 +28,7 @@ def test_static_bunched_start_reaches_balance(run, tmp_path):
 
 def test_static_bunched_2d_walls_8ranks(run, tmp_path):
     # 2-d, fixed walls, material in part of the box, eight generators bunched: <= 1.05
-    deck = balanced_run(LJ_WALLS_2D, "scale distance", thermo="f_b f_b[7] f_b[8]", steps=600)
-    (tmp_path / "gens.txt").write_text(BUNCHED_2D_8)
-    res = run(deck, nprocs=8, cwd=tmp_path)
-    assert res.ok, res.stdout[-3000:]
-    hist = _history(res)
-    (tmp_path / "imbalance_history.json").write_text(json.dumps(hist))
-    assert hist[0][1] > 2.0
-    first = next(i for i, (_, imb) in enumerate(hist) if imb <= 1.05)
-    assert first <= 40, hist
-    tail = sorted(imb for _, imb in hist[-20:])
-    assert tail[10] <= 1.05 and tail[-1] <= 1.10, hist    # median and worst of the last 20
+    assert_bunched_2d_walls_8ranks_balance(run, tmp_path, "scale distance", steps=600)
 
 
 CASES = {

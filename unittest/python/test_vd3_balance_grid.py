@@ -7,7 +7,8 @@ import json
 import pytest
 
 from csph_vd3.vd3_static import BUNCHED_2D_8, LJ_SOLID, LJ_WALLS_2D, balanced_run
-from vd3_inputs import BUNCHED_4, LJ_2D, LJ_MELT, THERMO, assert_rebalanced_like_brick
+from vd3_inputs import (BUNCHED_4, LJ_2D, LJ_MELT, THERMO, assert_bunched_2d_walls_8ranks_balance,
+                        assert_rebalanced_like_brick)
 
 
 def _history(res):
@@ -73,18 +74,8 @@ def test_grid_setup_moves_balance_before_step_one(run, tmp_path):
 
 def test_grid_static_bunched_2d_walls_8ranks(run, tmp_path):
     # as test_vd3_balance's 8-rank 2-d case (walls, material in part of the box), with grid
-    deck = balanced_run(LJ_WALLS_2D, "scale distance gain 0.5 iterations 5 grid 8",
-                        thermo="f_b f_b[7] f_b[8]", steps=400)
-    (tmp_path / "gens.txt").write_text(BUNCHED_2D_8)
-    res = run(deck, nprocs=8, cwd=tmp_path)
-    assert res.ok, res.stdout[-3000:]
-    hist = _history(res)
-    (tmp_path / "imbalance_history.json").write_text(json.dumps(hist))
-    assert hist[0][1] > 2.0
-    first = next(i for i, (_, imb) in enumerate(hist) if imb <= 1.05)
-    assert first <= 40, hist
-    tail = sorted(imb for _, imb in hist[-20:])
-    assert tail[10] <= 1.05 and tail[-1] <= 1.10, hist
+    assert_bunched_2d_walls_8ranks_balance(run, tmp_path, "scale distance gain 0.5 iterations 5 grid 8",
+                                           steps=400)
 
 
 @pytest.mark.parametrize("nprocs", [2, 4])

@@ -139,6 +139,25 @@ def assert_rebalanced_like_brick(run, tmp_path, base, install, fix, thermo=THERM
         assert snap == list(range(1, n + 1))
 
 
+def assert_bunched_2d_walls_8ranks_balance(run, tmp_path, options, steps):
+    """2-d, fixed walls, material in part of the box, eight generators bunched (imbalance > 2
+    at the start), fix vd3/balance with `options`: <= 1.05 within 40 rebalances; of the last
+    20, the median <= 1.05 and the worst <= 1.10. The history is kept in imbalance_history.json."""
+    import json
+    from csph_vd3.vd3_static import BUNCHED_2D_8, LJ_WALLS_2D, balanced_run
+    deck = balanced_run(LJ_WALLS_2D, options, thermo="f_b f_b[7] f_b[8]", steps=steps)
+    (tmp_path / "gens.txt").write_text(BUNCHED_2D_8)
+    res = run(deck, nprocs=8, cwd=tmp_path)
+    assert res.ok, res.stdout[-3000:]
+    hist = [(int(r["Step"]), r["f_b"]) for r in res.thermo[-1]]
+    (tmp_path / "imbalance_history.json").write_text(json.dumps(hist))
+    assert hist[0][1] > 2.0
+    first = next(i for i, (_, imb) in enumerate(hist) if imb <= 1.05)
+    assert first <= 40, hist
+    tail = sorted(imb for _, imb in hist[-20:])
+    assert tail[10] <= 1.05 and tail[-1] <= 1.10, hist    # median and worst of the last 20
+
+
 def bunched(n, lo=0.5, spread=1.5, seed=1):
     """n generator lines in [lo, lo+spread]^3 (deterministic)."""
     import random
