@@ -44,8 +44,8 @@ static const char *const STATE_NAMES[] = {"csph_rho",  "csph_e",     "csph_p",  
 
 FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), id_state(nullptr), summation_pending(false), summation_deficient(false),
-    nmax_fpair(0), fpair(nullptr), nmaterial(0), pair(nullptr), dt_first(0.0), dt_pending(false), setup_mode(SETUP_NONE), have_state(false),
-    state_hash(0), dt_next(0.0)
+    nmax_fpair(0), fpair(nullptr), nmaterial(0), pair(nullptr), dt_first(0.0), dt_pending(false),
+    setup_mode(SETUP_NONE), have_state(false), state_hash(0), dt_next(0.0)
 {
   const std::string units = update->unit_style;
   if (units != "si" && units != "cgs" && units != "micro" && units != "nano" && units != "lj")

@@ -48,6 +48,10 @@ static const char *const KERNEL_NAMES[] = {"wendland/c2", "wendland/c4", "cubic"
 static const char *const SOLVER_NAMES[] = {"acoustic", "impedance", "hllc", "exact"};
 static const char *const LIMITER_NAMES[] = {"none", "minmod", "vanleer"};
 
+// the solvers whose solution takes the densities beyond the impedance rho c (hllc: the mass
+// fluxes rho (S - u); exact): order 2 reconstructs rho for them
+static constexpr bool reconstructs_rho(int solver) { return solver == HLLC || solver == EXACT; }
+
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
     comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), ngrad(ngrad_of(true, true)), grad(nullptr), pk(nullptr),
@@ -193,7 +197,7 @@ void PairCSPH::init_style()
   if (eta > 0.0 && hub->summation())
     error->all(FLERR, "Pair csph h adaptive requires fix csph density continuity");
   dimension = domain->dimension;
-  ngrad = ngrad_of(dimension == 3, solver == HLLC || solver == EXACT);
+  ngrad = ngrad_of(dimension == 3, reconstructs_rho(solver));
   if (kernel == WENDLAND_C2) knorm = Kernel<WENDLAND_C2>::norm(dimension);
   if (kernel == WENDLAND_C4) knorm = Kernel<WENDLAND_C4>::norm(dimension);
   if (kernel == CUBIC) knorm = Kernel<CUBIC>::norm(dimension);
@@ -353,7 +357,7 @@ void PairCSPH::compute(int eflag, int vflag)
   }
   if (order == 2) {
     if (!hub->summation()) CSPH_GK(collect_pairs);
-    const bool grho = solver == HLLC || solver == EXACT;
+    const bool grho = reconstructs_rho(solver);
 #define CSPH_GM(F) (hub->materials() > 1 ? gradients<F | F_MAT>() : gradients<F>())
     if (dimension == 2)
       grho ? CSPH_GM(F_2D | F_GRHO) : CSPH_GM(F_2D);
@@ -442,7 +446,7 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
   const int jnum = list->numneigh[i];
   int *bj = oj;
   double *bdx = nbd + NB_DX * nbcap, *bdy = nbd + NB_DY * nbcap, *bdz = nbd + NB_DZ * nbcap;
-  double *br = nbd + NB_R * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
+  double *brsq = nbd + NB_RSQ * nbcap, *bri = nbd + NB_RINV * nbcap, *bg = nbd + NB_G * nbcap;
   double *bh = nbd + NB_H * nbcap;
   // scan: keep j and r^2 of the entries in range. If every type pair of itype has the same
   // cut-off and h (one material, or equal h), the type of j is not needed at all.
@@ -456,7 +460,7 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
       const double rsq = D3 ? dx * dx + dy * dy + (x0[3 * j + 2] - zi) * (x0[3 * j + 2] - zi)
                             : dx * dx + dy * dy;
       bj[n] = j;
-      br[n] = rsq;
+      brsq[n] = rsq;
       bool in = rsq < (decltype(same)::value ? cut0 : cut[type[j]]);
       if (HVAR) {
         const double hij = 0.5 * (hai + ha[j]);
@@ -483,7 +487,7 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
   double rhoi = 0.0;
   for (int k = 0; k < n; k++) {
     const int j = bj[k];
-    const double r = std::sqrt(br[k]);
+    const double r = std::sqrt(brsq[k]);
     double hi, gn, wn = 0.0;    // wn: the kernel's normalisation (OUT = 2, fixed h)
     if (HVAR) {
       hi = 1.0 / bh[k];
@@ -495,8 +499,6 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
       gn = gnorm_i[jtype];
       if (OUT == 2) wn = wnorm_i[jtype];
     }
-    const double dx = x0[3 * j] - xi, dy = x0[3 * j + 1] - yi;
-    const double dz = D3 ? x0[3 * j + 2] - zi : 0.0;
     const double rinv = 1.0 / r;
     const double G = gn * Kernel<KERNEL>::g(r * hi);
     if constexpr (OUT) {
@@ -509,9 +511,9 @@ template <int KERNEL, int FLAGS, int OUT> int PairCSPH::gather(int i, int *oj, d
         if (scatter || j < nlocal) rho[j] += mi * w;
       }
     } else {
-      bdx[k] = dx;
-      bdy[k] = dy;
-      if (D3) bdz[k] = dz;
+      bdx[k] = x0[3 * j] - xi;
+      bdy[k] = x0[3 * j + 1] - yi;
+      if (D3) bdz[k] = x0[3 * j + 2] - zi;
       bri[k] = rinv;
       bg[k] = G;
     }
@@ -666,9 +668,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
   // the pairs of the step are stored (order 2, summation density): no range scan here
   constexpr bool PAIRS = RECON != FIRST || (FLAGS & F_PAIRS) != 0;
   constexpr int S = PG_STRIDE;
-  // the density is reconstructed for the solvers whose solution it enters beyond the
-  // impedance rho c (hllc: the mass fluxes rho (S - u); exact)
-  constexpr bool RRHO = RECON != FIRST && (SOLVER == HLLC || SOLVER == EXACT);
+  constexpr bool RRHO = RECON != FIRST && reconstructs_rho(SOLVER);
   constexpr int NG = ngrad_of(D3, RRHO);
   constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
   double *f0 = atom->f[0];
@@ -890,6 +890,31 @@ void PairCSPH::wall_virial(int a, double fr, double dx, double dy, double dz)
 }
 
 /* ----------------------------------------------------------------------
+   every particle i of the list within the cut-off of a wall with itself (j = i), then its
+   neighbours j whose mirror image can be in range (image distance >= d_i + d_j)
+------------------------------------------------------------------------- */
+
+template <class Visit> void PairCSPH::each_wall_pair(Visit visit) const
+{
+  double **x = atom->x;
+  for (const auto &w : walls) {
+    const double reach = cutforce;
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const double di = -w.side * (x[i][w.dim] - w.coord);    // > 0 on the fluid side
+      if (di >= reach) continue;
+      visit(i, i, w);
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dj = -w.side * (x[j][w.dim] - w.coord);
+        if (di + dj < reach) visit(i, j, w);
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
    summation density next to rigid walls: the mirror images of a particle and of its
    neighbours belong to its kernel sum, as they take part in its pair terms; without them the
    particles at a wall sum to ~0.75 of the density (Mie-Grueneisen tin at 50/mm: 5467 instead
@@ -913,27 +938,19 @@ template <int KERNEL> void PairCSPH::wall_density()
     if (rsq >= cutsq[ta][tb]) return 0.0;
     return wnorm[ta][tb] * Kernel<KERNEL>::f(std::sqrt(rsq) * hinv[ta][tb]);
   };
-  for (const auto &w : walls) {
-    const double reach = cutforce;
-    for (int ii = 0; ii < list->inum; ii++) {
-      const int i = list->ilist[ii];
-      const double di = -w.side * (x[i][w.dim] - w.coord);
-      if (di >= reach) continue;
-      const double mi = rmass ? rmass[i] : mass[type[i]];
+  each_wall_pair([&](int i, int j, const Wall &w) {
+    const double mi = rmass ? rmass[i] : mass[type[i]];
+    if (j == i) {
       rho[i] += mi * w_image(i, i, w);
-      const int *jlist = list->firstneigh[i];
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dj = -w.side * (x[j][w.dim] - w.coord);
-        if (di + dj >= reach) continue;
-        // |x_i - x_j'| = |x_j - x_i'|: one kernel value for both
-        const double wij = w_image(i, j, w);
-        rho[i] += (rmass ? rmass[j] : mass[type[j]]) * wij;
-        if (newton || j < nlocal) rho[j] += mi * wij;
-      }
+      return;
     }
-  }
+    // |x_i - x_j'| = |x_j - x_i'|: one kernel value for both
+    const double wij = w_image(i, j, w);
+    rho[i] += (rmass ? rmass[j] : mass[type[j]]) * wij;
+    if (newton || j < nlocal) rho[j] += mi * wij;
+  });
 }
+
 
 template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
 {
@@ -996,23 +1013,10 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
     if (FLAGS & F_ENERGY) rates[a][1] -= w2 * mb * ps * us;
   };
 
-  for (const auto &w : walls) {
-    const double reach = cutforce;    // image distance >= d_i + d_j
-    for (int ii = 0; ii < list->inum; ii++) {
-      const int i = list->ilist[ii];
-      const double di = -w.side * (x[i][w.dim] - w.coord);    // > 0 on the fluid side
-      if (di >= reach) continue;
-      image(i, i, w);
-      const int *jlist = list->firstneigh[i];
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dj = -w.side * (x[j][w.dim] - w.coord);
-        if (di + dj >= reach) continue;
-        image(i, j, w);
-        if (newton || j < nlocal) image(j, i, w);
-      }
-    }
-  }
+  each_wall_pair([&](int i, int j, const Wall &w) {
+    image(i, j, w);
+    if (j != i && (newton || j < nlocal)) image(j, i, w);
+  });
 }
 
 /* ---------------------------------------------------------------------- */

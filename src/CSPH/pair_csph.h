@@ -75,8 +75,8 @@ class PairCSPH : public Pair {
   double **rates;    // per-atom drho/dt, dE/dt accumulated by the pair (local + ghost)
   // the in-range neighbours of the particle being processed, as arrays (refilled for every i,
   // so they stay in L1): the range test is branch-free and the pair loops run over pairs that
-  // interact only. Rows of nbcap: dx dy dz r^2 (scan) 1/r G h_ij
-  enum { NB_DX = 0, NB_DY, NB_DZ, NB_R, NB_RINV, NB_G, NB_H, NB_FIELDS };
+  // interact only. Rows of nbcap: dx dy dz r^2 1/r G h_ij
+  enum { NB_DX = 0, NB_DY, NB_DZ, NB_RSQ, NB_RINV, NB_G, NB_H, NB_FIELDS };
   int nbcap;
   int *nbj;
   std::vector<char> type_uniform;    // per type: one cut-off and h for all its pairs
@@ -108,6 +108,7 @@ class PairCSPH : public Pair {
   };
   std::vector<Wall> walls;
   template <int SOLVER, int KERNEL, int FLAGS> void wall_terms();
+  template <class Visit> void each_wall_pair(Visit visit) const;    // (i, j, wall), j = i first
   template <int KERNEL> void wall_density();    // mirror images in the summation density
   void wall_virial(int a, double fr, double dx, double dy, double dz);
   using WallLoop = void (PairCSPH::*)();
