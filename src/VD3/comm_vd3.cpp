@@ -984,16 +984,8 @@ void CommVD3::place_ghosts(const int *list, int n, const int *shift, std::vector
     const double dx = shift[k] * domain->prd[k];
     for (int q = 0; q < n; q++) {
       const double y0 = x[list[q]][k], y = y0 + dx;
-      bool ok = true;
-      for (const auto &g : grids)
-        if (axis_bin(y, g.lo, g.hi, g.inv, g.n, k) !=
-            axis_bin(y0, g.lo, g.hi, g.inv, g.n, k) + shift[k] * g.n[k]) {
-          ok = false;
-          break;
-        }
-      if (ok) continue;
       // step by ulps toward the bin, in one direction for all grids (the bin of a
-      // coordinate never decreases as it grows)
+      // coordinate never decreases as it grows); almost always y itself bins right
       double z = y;
       int dir = 0;
       bool done = false;
@@ -1024,6 +1016,7 @@ void CommVD3::place_ghosts(const int *list, int n, const int *shift, std::vector
         warned_bins = 1;
         continue;
       }
+      if (z == y) continue;
       out.push_back(3.0 * q + k);
       out.push_back(z);
     }

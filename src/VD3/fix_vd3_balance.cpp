@@ -197,9 +197,7 @@ void FixVD3Balance::setup_pre_exchange()
     // one reduction of the load grid for all setup moves and Lloyd steps, which rank 0 makes
     // alone (no collective in them; the other ranks wait instead of repeating the work)
     std::vector<double> buf;
-    fill_grid(buf, 0, 1);
-    MPI_Reduce(comm->me ? buf.data() : MPI_IN_PLACE, buf.data(), buf.size(), MPI_DOUBLE, MPI_SUM,
-               0, world);
+    reduce_grid(buf, 0, 1);
     if (comm->me == 0) {
       grid.collect(buf.data());
       setup_moves(frac);
@@ -379,10 +377,7 @@ void FixVD3Balance::rebalance()
     // the last move balanced, so this one likely does too: the gather and the load grid in
     // one reduction to rank 0 (my slot, zeros elsewhere)
     std::vector<double> buf;
-    fill_grid(buf, 8 * nprocs, 0);
-    std::copy(mine, mine + 8, buf.begin() + 8 * comm->me);
-    MPI_Reduce(comm->me ? buf.data() : MPI_IN_PLACE, buf.data(), buf.size(), MPI_DOUBLE, MPI_SUM,
-               0, world);
+    reduce_grid(buf, 8 * nprocs, 0, mine);
     if (comm->me == 0) std::copy(buf.begin(), buf.begin() + 8 * nprocs, all.begin());
     grid_move(buf, 8 * nprocs, all, frac, weights);
   } else {
@@ -392,9 +387,7 @@ void FixVD3Balance::rebalance()
     // a move within thresh needs no grid
     if (usegrid && (lsum > 0.0 ? lmax * nprocs / lsum : 1.0) > thresh) {    // as in move()
       std::vector<double> buf;
-      fill_grid(buf, 0, 0);
-      MPI_Reduce(comm->me ? buf.data() : MPI_IN_PLACE, buf.data(), buf.size(), MPI_DOUBLE,
-                 MPI_SUM, 0, world);
+      reduce_grid(buf, 0, 0);
       grid_move(buf, 0, all, frac, weights);
     } else
       move(all, frac, weights);
@@ -621,6 +614,19 @@ void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double>
         frac[3 * p + k] = (gen[3 * p + k] + sigma * dg[k] - box.lo[k]) / box.prd[k];
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   the load grid of all ranks in buf from offset on, summed on rank 0; before it, if given,
+   my 8 values of the gather in my slot of the offset part (the other slots zero)
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::reduce_grid(std::vector<double> &buf, int offset, int unit, const double *mine)
+{
+  fill_grid(buf, offset, unit);
+  if (mine) std::copy(mine, mine + 8, buf.begin() + 8 * comm->me);
+  MPI_Reduce(comm->me ? buf.data() : MPI_IN_PLACE, buf.data(), buf.size(), MPI_DOUBLE, MPI_SUM, 0,
+             world);
 }
 
 /* ----------------------------------------------------------------------

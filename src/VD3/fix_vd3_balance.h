@@ -57,6 +57,7 @@ class FixVD3Balance : public Fix {
   void iterate(std::vector<double> &, const std::vector<double> &, int, int,
                const std::vector<double> *bias = nullptr);
   void fill_grid(std::vector<double> &, int, int);
+  void reduce_grid(std::vector<double> &, int, int, const double *mine = nullptr);
   void setup_moves(std::vector<double> &);
   void lloyd(std::vector<double> &, const std::vector<double> &, int);
   void wrap(std::vector<double> &, std::vector<double> &);
