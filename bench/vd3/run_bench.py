@@ -70,9 +70,11 @@ def one(problem, method, nprocs, nchunk, chunk, dump, tmp):
     cwd = tmp / f"{problem}_{method}_{nprocs}"
     deck = (HERE / "in.vd3_bench").read_text()
     vd3 = method.startswith("vd3")
-    if vd3:    # the fix's own counters: migrated at the last move, moves, their wall time
+    if vd3:    # the fix's own counters: migrated at the last move, moves, their wall time,
+        # the wait for the slowest rank at their start (the steps' imbalance, not move work)
         deck = deck.replace("thermo_style custom step temp pe atoms f_bal",
-                            "thermo_style custom step temp pe atoms f_bal f_bal[2] f_bal[5] f_bal[6]")
+                            "thermo_style custom step temp pe atoms f_bal f_bal[2] f_bal[5] f_bal[6] "
+                            "f_bal[9]")
     t0 = time.time()
     res = run_lammps(deck, nprocs=nprocs, cwd=cwd,
                      variables={"problem": problem, "method": method, "nchunk": nchunk,
@@ -104,6 +106,7 @@ def one(problem, method, nprocs, nchunk, chunk, dump, tmp):
         rec["migrated_setup"] = rows[0]["f_bal[2]"]
         rec["rebalances"] = res.thermo[-1][-1]["f_bal[5]"]
         rec["rebalance_time"] = res.thermo[-1][-1]["f_bal[6]"]
+        rec["rebalance_wait"] = res.thermo[-1][-1]["f_bal[9]"]
         # the setup row of the first run: balancing at setup (initial) and the first cells,
         # outside the loop time like fix balance's balancing at setup
         rec["rebalance_setup"] = rows[0]["f_bal[6]"]
@@ -192,6 +195,7 @@ def main():
             rec["loop_2ranks"] = rec2["loop_total"]
             rec["rebalance_time_2ranks"] = rec2.get("rebalance_time")
             rec["rebalance_setup_2ranks"] = rec2.get("rebalance_setup")
+            rec["rebalance_wait_2ranks"] = rec2.get("rebalance_wait")
             data["runs"][key] = rec
             print(key, f"imb_final={rec['imbalance'][-1]:.3f}",
                   f"loop8={rec['loop_total']:.2f}s loop2={rec['loop_2ranks']:.2f}s", flush=True)
@@ -200,6 +204,11 @@ def main():
         for problem in PROBLEMS:
             pictures(problem, tmp)
     report(data)
+
+
+def wait(rec, key, loop):
+    """a wait time as % of the loop ('-' for records of a plugin that did not report it)."""
+    return f"{100 * rec[key] / rec[loop]:.1f}" if rec.get(key) is not None else "-"
 
 
 def report(data):
@@ -278,7 +287,8 @@ def report(data):
     lines += ["## Targets: " + LABEL[TARGET] + " vs rcb (neigh)", "",
               "| problem | imbalance mean (rcb) | moved per 100 steps (rcb; ratio, target <= 0.2) "
               "| ghost max (rcb) | ghost mean (rcb) | rebalance % of loop, 8 / 2 ranks (in the "
-              "run only; target <= 5) |", "|---|---|---|---|---|---|"]
+              "run only; target <= 5) | wait for the slowest rank at the moves' start, % of "
+              "loop, 8 / 2 ranks (not in the rebalance time) |", "|---|---|---|---|---|---|---|"]
     for problem in PROBLEMS:
         v, r = data["runs"].get(f"{problem}/{TARGET}"), data["runs"].get(f"{problem}/rcb")
         if not v or not r:
@@ -292,7 +302,9 @@ def report(data):
                      f"| {mv:.1f} ({mr:.1f}; {mv / mr:.2f}) "
                      f"| {np.mean(v['ghost_max']):.1f} ({np.mean(r['ghost_max']):.1f}) "
                      f"| {np.mean(v['ghost_ave']):.1f} ({np.mean(r['ghost_ave']):.1f}) "
-                     f"| {c8:.1f} ({c8r:.1f}) / {c2:.1f} ({c2r:.1f}) |")
+                     f"| {c8:.1f} ({c8r:.1f}) / {c2:.1f} ({c2r:.1f}) "
+                     f"| {wait(v, 'rebalance_wait', 'loop_total')} / "
+                     f"{wait(v, 'rebalance_wait_2ranks', 'loop_2ranks')} |")
     lines += ["", "![imbalance, ghosts, migration](vd3_bench.png)", "",
               "Cells of the recommended setting (" + ", ".join(f"cells_{p}.png" for p in PROBLEMS)
               + f"; steps {', '.join(map(str, PICTURE_STEPS))}):", ""]

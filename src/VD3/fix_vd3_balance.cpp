@@ -30,7 +30,7 @@ using namespace FixConst;
 FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), measure(COUNT), power(0), scale_distance(0), face_area(0), niter(1), ninitial(0), nlloyd(0),
     initial_done(0), ngrid(0), grid_last(1), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.0), compact(0.0), cap(0.25), gain(0.25), ivar(-1),
-    imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0),
+    imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0), waited(0.0),
     work_last(0.0), wall_last(0.0), pending(0), cellfp(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix vd3/balance", error);
@@ -116,7 +116,7 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
   next_reneighbor = -1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 8;
+  size_vector = 9;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
@@ -190,7 +190,7 @@ void FixVD3Balance::setup_pre_exchange()
 
   // balancing moves on estimated loads before the run, as fix balance balances at setup;
   // the setup exchange that follows migrates the atoms once
-  const double t0 = platform::walltime();
+  const double t0 = wait_for_all();
   CommVD3 *c = vd3();
   std::vector<double> frac = c->generators_frac();
   if (ngrid) {
@@ -265,8 +265,11 @@ void FixVD3Balance::pre_neighbor()
 {
   after_exchange();
   if (pending) {
+    // the move's statistics are part of its cost (the cell file is output)
+    const double t0 = platform::walltime();
     pending = 0;
     statistics();
+    cost += platform::walltime() - t0;
     write_cells();
   }
 }
@@ -341,6 +344,22 @@ double FixVD3Balance::local_load()
 }
 
 /* ----------------------------------------------------------------------
+   a move starts with a collective, where the ranks that finished their steps first wait for
+   the slowest: that wait is the load imbalance of the steps before the move (without a move,
+   the next step's communication waits for it), not work of the move. A barrier takes it
+   outside the move's timer (vector 6) and counts it apart (vector 9); returns the time after
+------------------------------------------------------------------------- */
+
+double FixVD3Balance::wait_for_all()
+{
+  const double t = platform::walltime();
+  MPI_Barrier(world);
+  const double t0 = platform::walltime();
+  waited += t0 - t;
+  return t0;
+}
+
+/* ----------------------------------------------------------------------
    dr_i = (1 - sigma) dr_mc,i + sigma sum_j dg_ij over the Voronoi neighbours j,
    dg_ij = gain r_c (L_j - L_i) / (L_j + L_i) e_ij: a generator moves toward a heavier
    neighbour, so the face between them advances into the heavy cell.
@@ -349,7 +368,7 @@ double FixVD3Balance::local_load()
 
 void FixVD3Balance::rebalance()
 {
-  const double t0 = platform::walltime();
+  double t0 = platform::walltime();
   CommVD3 *c = vd3();
   const int nprocs = comm->nprocs;
   const VD3::Box &box = c->box();
@@ -371,6 +390,8 @@ void FixVD3Balance::rebalance()
     mine[7] = 1.0;
   }
   drift[0] = drift[1] = drift[2] = 0.0;
+  cost += platform::walltime() - t0;
+  t0 = wait_for_all();
   std::vector<double> all(8 * nprocs), frac(3 * nprocs), weights(nprocs);
   const bool usegrid = ngrid && niter > 1 && !power;
   if (usegrid && grid_last) {
@@ -756,7 +777,8 @@ double FixVD3Balance::compute_scalar()
 /* ----------------------------------------------------------------------
    1 imbalance, 2 atoms migrated at the last rebalance, 3 max and 4 total ghost atoms after it,
    5 rebalances so far, 6 their wall time (s; fix + cell rebuild, max over ranks),
-   7 fewest and 8 most atoms owned by a rank after the last rebalance
+   7 fewest and 8 most atoms owned by a rank after the last rebalance, 9 the wait for the
+   slowest rank at the start of the moves (s, max over ranks; wait_for_all)
 ------------------------------------------------------------------------- */
 
 double FixVD3Balance::compute_vector(int i)
@@ -776,6 +798,11 @@ double FixVD3Balance::compute_vector(int i)
       return nlocalmin;
     case 7:
       return nlocalmax;
+    case 8: {
+      double tmax;
+      MPI_Allreduce(&waited, &tmax, 1, MPI_DOUBLE, MPI_MAX, world);
+      return tmax;
+    }
     default: {
       // summed on each rank, max over ranks only here: no collective per rebalance
       double t = cost + vd3()->time_cells, tmax;

@@ -62,6 +62,7 @@ class FixVD3Balance : public Fix {
   void lloyd(std::vector<double> &, const std::vector<double> &, int);
   void wrap(std::vector<double> &, std::vector<double> &);
   void statistics();
+  double wait_for_all();
   void write_cells();
 
   double comref[3];       // mean position of my atoms after the last exchange
@@ -70,6 +71,7 @@ class FixVD3Balance : public Fix {
   double migrated;        // atoms moved by the exchange after the last rebalance
   double ghostmax, ghostsum, nlocalmin, nlocalmax;
   double nrebalance, cost;
+  double waited;          // at the barrier before the moves (wait_for_all)
   double work_last, wall_last;
   int pending;
   FILE *cellfp;
