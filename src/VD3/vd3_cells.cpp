@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 using namespace LAMMPS_NS;
 
@@ -35,27 +36,58 @@ namespace {
 using namespace LAMMPS_NS::VD3;
 
 // voro++ container of all generators: block grid of about 4 generators per block (voro++ only
-// searches nearby blocks); power weights -> radii shifted so the smallest is 0 (same diagram)
-struct Container {
-  voro::container_poly con;
-  static voro::container_poly make(const Box &b, int ngen)
+// searches nearby blocks); power weights -> radii shifted so the smallest is 0 (same diagram).
+// Constructing a container precomputes voro++'s search tables (~90 us, 8 2-d cells take ~20 us
+// to compute), so one container per thread is kept and cleared while the box and block grid
+// stay the same: every rebuild and every trial move would otherwise pay it again.
+class Container {
+ public:
+  Container(const Box &b, int ngen, const double *gen, const double *w)
   {
     double vol = 1.0;
     int nd = 0;
     for (int k = 0; k < b.dimension; k++) vol *= b.prd[k], nd++;
     const double h = std::pow(4.0 * vol / ngen, 1.0 / nd);
-    int nb[3] = {1, 1, 1};
-    for (int k = 0; k < b.dimension; k++)
-      nb[k] = std::max(1, std::min(64, static_cast<int>(std::lround(b.prd[k] / h))));
-    return voro::container_poly(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2], nb[0],
-                                nb[1], nb[2], b.images[0], b.images[1], b.images[2], 8);
-  }
-  Container(const Box &b, int ngen, const double *gen, const double *w) : con(make(b, ngen))
-  {
+    Key key;
+    for (int k = 0; k < 3; k++) {
+      key.nb[k] = 1;
+      if (k < b.dimension)
+        key.nb[k] = std::max(1, std::min(64, static_cast<int>(std::lround(b.prd[k] / h))));
+      key.lo[k] = b.lo[k];
+      key.hi[k] = b.hi[k];
+      key.images[k] = b.images[k];
+    }
+    thread_local Cache cache;
+    if (!cache.con || !(cache.key == key)) {
+      cache.con.reset(new voro::container_poly(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2],
+                                               b.hi[2], key.nb[0], key.nb[1], key.nb[2],
+                                               b.images[0], b.images[1], b.images[2], 8));
+      cache.key = key;
+    } else
+      cache.con->clear();
+    con = cache.con.get();
     const double wmin = w ? *std::min_element(w, w + ngen) : 0.0;
     for (int k = 0; k < ngen; k++)
-      con.put(k, gen[3 * k], gen[3 * k + 1], gen[3 * k + 2], w ? std::sqrt(w[k] - wmin) : 0.0);
+      con->put(k, gen[3 * k], gen[3 * k + 1], gen[3 * k + 2], w ? std::sqrt(w[k] - wmin) : 0.0);
   }
+  voro::container_poly *con;
+
+ private:
+  struct Key {
+    double lo[3], hi[3];
+    int nb[3], images[3];
+    bool operator==(const Key &o) const
+    {
+      for (int k = 0; k < 3; k++)
+        if (lo[k] != o.lo[k] || hi[k] != o.hi[k] || nb[k] != o.nb[k] || images[k] != o.images[k])
+          return false;
+      return true;
+    }
+  };
+  struct Cache {
+    std::unique_ptr<voro::container_poly> con;
+    Key key;
+  };
 };
 
 void fill_cell(const Box &b, const double *gen, voro::voronoicell_neighbor &c, Cell &cell);
@@ -70,10 +102,10 @@ void VD3::compute_cell(const Box &b, int ngen, const double *gen, const double *
   for (int k = 0; k < 3; k++) cell.g[k] = gen[3 * which + k];
   Container box(b, ngen, gen, w);
   voro::voronoicell_neighbor c;
-  voro::c_loop_all cl(box.con);
+  voro::c_loop_all cl(*box.con);
   if (cl.start()) do {
       if (cl.pid() == which) {
-        if (box.con.compute_cell(c, cl)) fill_cell(b, gen, c, cell);
+        if (box.con->compute_cell(c, cl)) fill_cell(b, gen, c, cell);
         return;
       }
     } while (cl.inc());
@@ -92,10 +124,10 @@ void VD3::compute_cells(const Box &b, int ngen, const double *gen, const double 
     for (int k = 0; k < 3; k++) cells[i].g[k] = gen[3 * i + k];
   Container box(b, ngen, gen, w);
   voro::voronoicell_neighbor c;
-  voro::c_loop_all cl(box.con);
+  voro::c_loop_all cl(*box.con);
   if (cl.start()) do {
       // a power cell can vanish: that rank then owns nothing
-      if (box.con.compute_cell(c, cl)) fill_cell(b, gen, c, cells[cl.pid()]);
+      if (box.con->compute_cell(c, cl)) fill_cell(b, gen, c, cells[cl.pid()]);
     } while (cl.inc());
 }
 
