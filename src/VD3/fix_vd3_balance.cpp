@@ -31,7 +31,7 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), measure(COUNT), power(0), scale_distance(0), face_area(0), niter(1), ninitial(0), nlloyd(0),
     initial_done(0), ngrid(0), grid_last(1), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.0), compact(0.0), cap(0.25), gain(0.25), ivar(-1),
     imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0), waited(0.0),
-    work_last(0.0), wall_last(0.0), pending(0), cellfp(nullptr)
+    work_last(0.0), wall_last(0.0), pending(0), stale(0), cellfp(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix vd3/balance", error);
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -127,6 +127,7 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
   vector_atom = nullptr;
   comref[0] = comref[1] = comref[2] = 0.0;
   drift[0] = drift[1] = drift[2] = 0.0;
+  mystats[0] = mystats[1] = mystats[2] = 0.0;
 
   if (comm->me == 0 && !cellfile.empty()) {
     cellfp = fopen(cellfile.c_str(), "w");
@@ -229,7 +230,7 @@ void FixVD3Balance::setup_moves(std::vector<double> &frac)
 void FixVD3Balance::setup_pre_neighbor()
 {
   after_exchange();
-  statistics();
+  snapshot();
   if (measure != TIME) {
     const double mine = local_load();
     double lmax, lsum;
@@ -265,23 +266,36 @@ void FixVD3Balance::pre_neighbor()
 {
   after_exchange();
   if (pending) {
-    // the move's statistics are part of its cost (the cell file is output)
-    const double t0 = platform::walltime();
     pending = 0;
-    statistics();
-    cost += platform::walltime() - t0;
+    snapshot();
     write_cells();
   }
+}
+
+/* ----------------------------------------------------------------------
+   my counts after a move (or the setup exchange), reduced only when output asks for them
+   (statistics()): a move does not wait for reductions nobody reads
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::snapshot()
+{
+  mystats[0] = atom->nghost;
+  mystats[1] = atom->nlocal;
+  mystats[2] = vd3()->nmigrated;
+  stale = 1;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixVD3Balance::statistics()
 {
+  // stale is the same on every rank (set at a move, cleared here): all or none reduce
+  if (!stale) return;
+  stale = 0;
   // two reductions instead of five (min as max of the negative)
-  const double nl = atom->nlocal;
-  double mx[3] = {(double) atom->nghost, nl, -nl}, out[3];
-  double sm[2] = {(double) vd3()->nmigrated, (double) atom->nghost}, tot[2];
+  const double nl = mystats[1];
+  double mx[3] = {mystats[0], nl, -nl}, out[3];
+  double sm[2] = {mystats[2], mystats[0]}, tot[2];
   MPI_Allreduce(mx, out, 3, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(sm, tot, 2, MPI_DOUBLE, MPI_SUM, world);
   ghostmax = out[0];
@@ -778,11 +792,13 @@ double FixVD3Balance::compute_scalar()
    1 imbalance, 2 atoms migrated at the last rebalance, 3 max and 4 total ghost atoms after it,
    5 rebalances so far, 6 their wall time (s; fix + cell rebuild, max over ranks),
    7 fewest and 8 most atoms owned by a rank after the last rebalance, 9 the wait for the
-   slowest rank at the start of the moves (s, max over ranks; wait_for_all)
+   slowest rank at the start of the moves (s, max over ranks; wait_for_all). 2-4, 7, 8 are
+   reduced here, at the first request after a move (statistics()), not by the move.
 ------------------------------------------------------------------------- */
 
 double FixVD3Balance::compute_vector(int i)
 {
+  if (i == 1 || i == 2 || i == 3 || i == 6 || i == 7) statistics();
   switch (i) {
     case 0:
       return imbalance;

@@ -61,6 +61,7 @@ class FixVD3Balance : public Fix {
   void setup_moves(std::vector<double> &);
   void lloyd(std::vector<double> &, const std::vector<double> &, int);
   void wrap(std::vector<double> &, std::vector<double> &);
+  void snapshot();
   void statistics();
   double wait_for_all();
   void write_cells();
@@ -74,6 +75,8 @@ class FixVD3Balance : public Fix {
   double waited;          // at the barrier before the moves (wait_for_all)
   double work_last, wall_last;
   int pending;
+  int stale;              // mystats not reduced since the last move
+  double mystats[3];      // my ghosts, owned atoms and migrated atoms after the last move
   FILE *cellfp;
   VD3::LoadGrid grid;    // trial loads of the last reduction (ngrid > 0)
 
