@@ -241,9 +241,16 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
                        : &PairCSPH::eval<R, S, K, F_HVAR | D>)                        \
              : (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | D> : &PairCSPH::eval<R, S, K, D>))
 #define CSPH_D(R, S, K, D) (dimension == 2 ? CSPH_F(R, S, K, F_2D | D) : CSPH_F(R, S, K, D))
+// summation density forbids h adaptive: no F_HVAR variants with F_SUMM
+#define CSPH_FS(R, S, K, D)                                                              \
+  (virial ? (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | F_VIRIAL | D>                  \
+                    : &PairCSPH::eval<R, S, K, F_VIRIAL | D>)                            \
+          : (energy ? &PairCSPH::eval<R, S, K, F_ENERGY | D> : &PairCSPH::eval<R, S, K, D>))
+#define CSPH_DS(R, S, K, D) \
+  (dimension == 2 ? CSPH_FS(R, S, K, F_2D | D) : CSPH_FS(R, S, K, D))
 #define CSPH_E(R, S, K)                                                            \
   (dri ? CSPH_D(R, S, K, F_DRIEMANN)                                               \
-       : summ ? CSPH_D(R, S, K, (R == FIRST ? F_PAIRS : 0)) : CSPH_D(R, S, K, 0))
+       : summ ? CSPH_DS(R, S, K, F_SUMM | (R == FIRST ? F_PAIRS : 0)) : CSPH_D(R, S, K, 0))
 #define CSPH_K(R, S)                                                         \
   (kernel == WENDLAND_C2 ? CSPH_E(R, S, WENDLAND_C2)                         \
                          : (kernel == WENDLAND_C4 ? CSPH_E(R, S, WENDLAND_C4) \
@@ -254,7 +261,7 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
        : solver == HLLC      ? CSPH_K(R, HLLC)                 \
                              : CSPH_K(R, EXACT))
   const bool dri = hub->density_riemann();
-  const bool summ = hub->summation() && order == 1;
+  const bool summ = hub->summation();
   const bool virial = vflag_either != 0;    // f.r (vflag_fdotr) needs no per-pair work
   const int recon = (order == 1) ? FIRST : limiter;
   if (recon == FIRST) return CSPH_S(FIRST);
@@ -264,7 +271,9 @@ PairCSPH::Loop PairCSPH::select_loop(bool energy) const
 #undef CSPH_K
 #undef CSPH_E
 #undef CSPH_D
+#undef CSPH_DS
 #undef CSPH_F
+#undef CSPH_FS
 #undef CSPH_V
 }
 
@@ -377,8 +386,10 @@ void PairCSPH::compute(int eflag, int vflag)
   }
   double *drho = hub->drho();
   double *de = hub->de();
+  // summation density: no rate (the pair loop makes none; the walls' would be all there is)
+  const double keep = hub->summation() ? 0.0 : 1.0;
   for (int i = 0; i < nlocal; i++) {
-    drho[i] = rates[i][0];
+    drho[i] = keep * rates[i][0];
     de[i] = rates[i][1];
   }
   if (vflag_fdotr) virial_fdotr_compute();
@@ -660,6 +671,37 @@ template <> inline double limit<PairCSPH::VANLEER>(double s, double d)
   return (s * std::fabs(d) + std::fabs(s) * d) / (std::fabs(s) + std::fabs(d) + DBL_MIN);
 }
 
+// order 2 works on i's and j's side of a pair together, in the two lanes of one SSE2 register
+// (lane 0 i, lane 1 j): half the instructions, and van Leer's two divisions in one packed
+// division (divpd costs what one divsd does). Lane by lane the operations and their order are
+// those of the scalar expressions, so the results are the same bits
+typedef double v2d __attribute__((vector_size(16)));
+typedef long long v2i __attribute__((vector_size(16)));
+
+// the changes over half the pair distance, sum_a g[a] w[a] for i's and j's gradients
+template <int N> static inline v2d slope_pair(const double *gi, const double *gj, const double *w)
+{
+  v2d s = v2d{gi[0], gj[0]} * w[0];
+  for (int a = 1; a < N; a++) s += v2d{gi[a], gj[a]} * w[a];
+  return s;
+}
+
+// the limited changes of both sides against d = (f_j - f_i)/2 (limit() lane by lane;
+// copysign(m, s) for m >= 0 is m with the sign bit of s)
+template <int RECON> static inline v2d limit_pair(v2d s, double d)
+{
+  const v2i sign = {(long long) 0x8000000000000000ULL, (long long) 0x8000000000000000ULL};
+  const v2d dd = {d, d};
+  const v2d as = (v2d) ((v2i) s & ~sign), ad = (v2d) ((v2i) dd & ~sign);
+  if constexpr (RECON == PairCSPH::VANLEER) {
+    const v2d tiny = {DBL_MIN, DBL_MIN};
+    return (s * ad + as * dd) / (as + ad + tiny);
+  } else {
+    const v2d m = as < ad ? as : ad;
+    return 0.5 * ((v2d) ((v2i) m | ((v2i) s & sign)) + (v2d) ((v2i) m | ((v2i) dd & sign)));
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
@@ -740,46 +782,30 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
         // reconstruct u, P (and rho for hllc, exact) to the pair midpoint (c stays the
         // particle's); keep first order if non-physical. The changes over half the distance
         // are grad f . d/2 and e.grad(v).d/2 (d/2 = e r/2)
-        const double hx = 0.5 * dx, hy = 0.5 * dy, hz = 0.5 * dz;
+        const double hw[3] = {0.5 * dx, 0.5 * dy, 0.5 * dz};
         const double *gj = gf + NG * j;
-        double sri = 0.0, srj = 0.0, spi, spj, si, sj;
+        // e.grad(v).d/2 from the symmetric part: weights of xx yy (zz) xy (xz yz)
+        double ew[6];
+        ew[0] = hw[0] * ex;
+        ew[1] = hw[1] * ey;
         if constexpr (D3) {
-          if constexpr (RRHO) {
-            sri = gi[GR] * hx + gi[GR + 1] * hy + gi[GR + 2] * hz;
-            srj = gj[GR] * hx + gj[GR + 1] * hy + gj[GR + 2] * hz;
-          }
-          spi = gi[GP] * hx + gi[GP + 1] * hy + gi[GP + 2] * hz;
-          spj = gj[GP] * hx + gj[GP + 1] * hy + gj[GP + 2] * hz;
-          // e.grad(v).d/2 from the symmetric part
-          const double exx = hx * ex, eyy = hy * ey, ezz = hz * ez;
-          const double exy = 2.0 * hx * ey, exz = 2.0 * hx * ez, eyz = 2.0 * hy * ez;
-          si = gi[GV] * exx + gi[GV + 1] * eyy + gi[GV + 2] * ezz + gi[GV + 3] * exy +
-              gi[GV + 4] * exz + gi[GV + 5] * eyz;
-          sj = gj[GV] * exx + gj[GV + 1] * eyy + gj[GV + 2] * ezz + gj[GV + 3] * exy +
-              gj[GV + 4] * exz + gj[GV + 5] * eyz;
+          ew[2] = hw[2] * ez;
+          ew[3] = 2.0 * hw[0] * ey;
+          ew[4] = 2.0 * hw[0] * ez;
+          ew[5] = 2.0 * hw[1] * ez;
         } else {
-          if constexpr (RRHO) {
-            sri = gi[GR] * hx + gi[GR + 1] * hy;
-            srj = gj[GR] * hx + gj[GR + 1] * hy;
-          }
-          spi = gi[GP] * hx + gi[GP + 1] * hy;
-          spj = gj[GP] * hx + gj[GP + 1] * hy;
-          const double exx = hx * ex, eyy = hy * ey, exy = 2.0 * hx * ey;
-          si = gi[GV] * exx + gi[GV + 1] * eyy + gi[GV + 2] * exy;
-          sj = gj[GV] * exx + gj[GV + 1] * eyy + gj[GV + 2] * exy;
+          ew[2] = 2.0 * hw[0] * ey;
         }
+        const v2d lp = limit_pair<RECON>(slope_pair<D3 ? 3 : 2>(gi + GP, gj + GP, hw), 0.5 * (pj - pi));
+        const v2d lu = limit_pair<RECON>(slope_pair<D3 ? 6 : 3>(gi + GV, gj + GV, ew), 0.5 * (uj - ui));
+        const double pl = pi + lp[0], pr = pj - lp[1];
+        const double ul = ui + lu[0], ur = uj - lu[1];
         double rl = rhoi, rr = rhoj;
         if constexpr (RRHO) {
-          const double dr = 0.5 * (rhoj - rhoi);
-          rl += limit<RECON>(sri, dr);
-          rr -= limit<RECON>(srj, dr);
+          const v2d lr = limit_pair<RECON>(slope_pair<D3 ? 3 : 2>(gi + GR, gj + GR, hw), 0.5 * (rhoj - rhoi));
+          rl += lr[0];
+          rr -= lr[1];
         }
-        const double dp = 0.5 * (pj - pi);
-        const double pl = pi + limit<RECON>(spi, dp);
-        const double pr = pj - limit<RECON>(spj, dp);
-        const double du = 0.5 * (uj - ui);
-        const double ul = ui + limit<RECON>(si, du);
-        const double ur = uj - limit<RECON>(sj, du);
         if ((!RRHO || (rl > 0.0 && rr > 0.0)) && pl >= pf && pr >= pf) {
           L = State{rl, ul, pl, ci};
           R = State{rr, ur, pr, cj};
@@ -795,8 +821,10 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       // decompresses shocked matter), so a light material does not see the mass of a dense one
       // and the dense side keeps its own velocity at the interface. density riemann: u* with the
       // neighbour's volume.
+      // (summation density: no rate)
+      constexpr bool RATE = (FLAGS & F_SUMM) == 0;
       const bool one_type = (FLAGS & (F_DRIEMANN | F_HVAR)) == 0 && itype == jtype;
-      double ps, us, uc;
+      double ps, us, uc = 0.0;
       if constexpr (SOLVER == ACOUSTIC && RECON == FIRST) {
         // the acoustic solution has the impedances of the volume rate: one division for both
         const double zi = rhoi * ci, zj = rhoj * cj;
@@ -808,7 +836,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       } else {
         Riemann<SOLVER>::solve(L, R, s_type[itype], s_type[jtype], gas[itype], gas[jtype], ps,
                                us);
-        if constexpr ((FLAGS & F_DRIEMANN) == 0) {
+        if constexpr (RATE && (FLAGS & F_DRIEMANN) == 0) {
           if (!one_type) {
             const double zi = rhoi * ci, zj = rhoj * cj;
             uc = (zi * ui + zj * uj) / (zi + zj + DBL_MIN);
@@ -829,7 +857,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       fxi -= fp * ex;
       fyi -= fp * ey;
       if (D3) fzi -= fp * ez;
-      drhoi += w * rhoi * ri * mj * (ui - uc);
+      if (RATE) drhoi += w * rhoi * ri * mj * (ui - uc);
       if (FLAGS & F_ENERGY) dei -= w * mj * ps * us;
       if (newton || j < nlocal) {
         double *fj = f0 + 3 * j;
@@ -837,7 +865,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
         fj[1] += fp * ey;
         if (D3) fj[2] += fp * ez;
         double *r2j = r0 + 2 * j;
-        r2j[0] += w * rhoj * rj * mi * (uc - uj);
+        if (RATE) r2j[0] += w * rhoj * rj * mi * (uc - uj);
         if (FLAGS & F_ENERGY) r2j[1] += w * mi * ps * us;
       }
     }
@@ -845,7 +873,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     fi[0] += fxi;
     fi[1] += fyi;
     if (D3) fi[2] += fzi;
-    r0[2 * i] += drhoi;
+    if ((FLAGS & F_SUMM) == 0) r0[2 * i] += drhoi;
     if (FLAGS & F_ENERGY) r0[2 * i + 1] += dei;
   }
 }

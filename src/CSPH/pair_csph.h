@@ -120,9 +120,10 @@ class PairCSPH : public Pair {
   // bit 4 = order 1 with the step's pairs stored (summation density),
   // bit 5 = per-pair virial tally (newton off, pair_modify nofdotr, walls, per-atom stress),
   // bit 6 = gradients(): grad rho as well (reconstruction for hllc, exact),
-  // bit 7 = gradients(): more than one material, slopes from neighbours of the own material
+  // bit 7 = gradients(): more than one material, slopes from neighbours of the own material,
+  // bit 8 = summation density: the pair loop makes no density rate
   enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8, F_PAIRS = 16, F_VIRIAL = 32, F_GRHO = 64,
-         F_MAT = 128 };
+         F_MAT = 128, F_SUMM = 256 };
   template <int RECON, int SOLVER, int KERNEL, int FLAGS> void eval();
   template <int KERNEL> void density_start();
   void density_finish();
