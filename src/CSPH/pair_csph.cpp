@@ -9,12 +9,12 @@
 //                 [order 1|2] [limiter minmod|vanleer]
 // pair_coeff I J h
 //
-// For a pair (i,j), e = (x_j - x_i)/r, G = -dW/dr >= 0 (so grad_i W_ij = G e), w = 2 G/(rho_i rho_j):
-//   m_i dv_i/dt   = -w m_i m_j P*  e            (and the opposite on j)
-//   m_i dE_i/dt   = -w m_i m_j P* u*           (E = e + v^2/2; the opposite on j)
+// For a pair (i,j), e = (x_j - x_i)/r, G = -dW/dr >= 0 (so grad_i W_ij = G e), V = m/rho:
+//   m_i dv_i/dt   = -2 G V_i V_j P*  e         (and the opposite on j)
+//   m_i dE_i/dt   = -2 G V_i V_j P* u*         (E = e + v^2/2; the opposite on j)
 //   drho_i/dt    +=  G m_j (u_i - u_j)                   (i, j of one type: d/dt sum_j m_j W_ij)
-//                    w rho_i^2 m_j (u_i - u_Z)            (two types; u_Z impedance-weighted mean)
-//                    w rho_i^2 m_j (u_i - u*)             (fix csph density riemann)
+//                    2 G rho_i V_j (u_i - u_Z)            (two types; u_Z impedance-weighted mean)
+//                    2 G rho_i V_j (u_i - u*)             (fix csph density riemann)
 // P* and u* = v*.e come from the Riemann problem along e; the tangential part of v* never enters
 // because grad W is along e. Pair terms are antisymmetric: momentum and total energy are
 // conserved to round-off (the density rate does not enter that).
@@ -357,8 +357,8 @@ void PairCSPH::compute(int eflag, int vflag)
       q[PRHO] = rho[i];
       q[PP] = p[i];
       q[PC] = c[i];
-      q[PRINV] = 1.0 / rho[i];
       q[PM] = rmass ? rmass[i] : mass[type[i]];
+      q[PVOL] = q[PM] / rho[i];
     }
     if (eta > 0.0)
       for (int i = 0; i < nall; i++) hatom[i] = h_particle(type[i], pk[i][PM], rho[i]);
@@ -390,7 +390,7 @@ void PairCSPH::compute(int eflag, int vflag)
   const double keep = hub->summation() ? 0.0 : 1.0;
   for (int i = 0; i < nlocal; i++) {
     drho[i] = keep * rates[i][0];
-    de[i] = rates[i][1];
+    de[i] = rates[i][1] / pk[i][PM];
   }
   if (vflag_fdotr) virial_fdotr_compute();
 }
@@ -592,7 +592,7 @@ template <int FLAGS> void PairCSPH::gradients()
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const double *qi = q0 + NPACK * i;
-    const double voli = qi[PM] * qi[PRINV];
+    const double voli = qi[PVOL];
     const double rhoi = qi[PRHO], pi = qi[PP], vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
     const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
     const int *jl = pair_j.data() + pair_off[ii];
@@ -610,7 +610,7 @@ template <int FLAGS> void PairCSPH::gradients()
       const double gx = gr * (x0[3 * j] - xi), gy = gr * (x0[3 * j + 1] - yi);
       const double gz = D3 ? gr * (x0[3 * j + 2] - zi) : 0.0;
       const double *qj = q0 + NPACK * j;
-      const double volj = qj[PM] * qj[PRINV];
+      const double volj = qj[PVOL];
       const double dp = qj[PP] - pi;
       const double dvx = qj[PV] - vxi, dvy = qj[PV + 1] - vyi;
       double gij[NG];
@@ -733,8 +733,8 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     const int itype = type[i];
     const double *qi = q0 + NPACK * i;
     const double vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
-    const double rhoi = qi[PRHO], pi = qi[PP], ci = qi[PC], rhoinvi = qi[PRINV];
-    const double mi = qi[PM];
+    const double rhoi = qi[PRHO], pi = qi[PP], ci = qi[PC];
+    const double mi = qi[PM], vi2 = 2.0 * qi[PVOL], rhovi = rhoi * rhoi / mi;
     const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
     const double *gi = RECON != FIRST ? gf + NG * i : nullptr;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
@@ -844,29 +844,42 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
         }
       }
       if constexpr ((FLAGS & F_DRIEMANN) != 0) uc = us;
-      if (one_type) uc = 0.5 * (ui + uj);
-      const double ri = one_type ? rhoj : rhoi, rj = one_type ? rhoi : rhoj;
       if (ps < pf) ps = pf;
 
+      // the header's equations; the energy rates add up as m dE/dt (fpu on both sides: exactly
+      // antisymmetric), divided by m once in compute()
       const double mj = qj[PM];
-      const double w = 2.0 * G * rhoinvi * qj[PRINV];
-      const double fp = w * mi * mj * ps;
+      const double g2vi = G * vi2;
+      const double gw = g2vi * qj[PVOL];
+      const double fp = gw * ps;
       // f_i = -fp e: the virial of the pair with d = x_i - x_j = -r e
       if constexpr ((FLAGS & F_VIRIAL) != 0)
         ev_tally(i, j, nlocal, newton, 0.0, 0.0, fp * rinv, -dx, -dy, -dz);
       fxi -= fp * ex;
       fyi -= fp * ey;
       if (D3) fzi -= fp * ez;
-      if (RATE) drhoi += w * rhoi * ri * mj * (ui - uc);
-      if (FLAGS & F_ENERGY) dei -= w * mj * ps * us;
+      double rate_i = 0.0, rate_j = 0.0;
+      if constexpr (RATE) {
+        if (one_type) {
+          const double gdu = G * (ui - uj);
+          rate_i = mj * gdu;
+          rate_j = mi * gdu;
+        } else {
+          rate_i = gw * rhovi * (ui - uc);
+          rate_j = g2vi * rhoj * (uc - uj);
+        }
+        drhoi += rate_i;
+      }
+      const double fpu = fp * us;
+      if (FLAGS & F_ENERGY) dei -= fpu;
       if (newton || j < nlocal) {
         double *fj = f0 + 3 * j;
         fj[0] += fp * ex;
         fj[1] += fp * ey;
         if (D3) fj[2] += fp * ez;
         double *r2j = r0 + 2 * j;
-        if (RATE) r2j[0] += w * rhoj * rj * mi * (uc - uj);
-        if (FLAGS & F_ENERGY) r2j[1] += w * mi * ps * us;
+        if (RATE) r2j[0] += rate_j;
+        if (FLAGS & F_ENERGY) r2j[1] += fpu;
       }
     }
     double *fi = f0 + 3 * i;
@@ -1025,10 +1038,8 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
     Riemann<SOLVER>::solve(L, R, s_type[ta], s_type[tb], gas[ta], gas[tb], ps, us);
     const double pf = pfloor[ta] > pfloor[tb] ? pfloor[ta] : pfloor[tb];
     if (ps < pf) ps = pf;
-    const double ma = rmass ? rmass[a] : mass[ta];
     const double mb = rmass ? rmass[b] : mass[tb];
-    const double w2 = 2.0 * G * pk[a][PRINV] * pk[b][PRINV];
-    const double fp = w2 * ma * mb * ps;
+    const double fp = 2.0 * G * pk[a][PVOL] * pk[b][PVOL] * ps;
     f[a][0] -= fp * ex;
     f[a][1] -= fp * ey;
     f[a][2] -= fp * ez;
@@ -1036,9 +1047,13 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
     // density rate as in eval(): one type: kernel-sum derivative, two: neighbour's volume
     const double za = rho[a] * c[a], zb = rho[b] * c[b];
     const bool one = !dri && !hvar && ta == tb;
-    const double uc = dri ? us : (one ? 0.5 * (ua + ub) : (za * ua + zb * ub) / (za + zb + DBL_MIN));
-    rates[a][0] += w2 * rho[a] * (one ? rho[b] : rho[a]) * mb * (ua - uc);
-    if (FLAGS & F_ENERGY) rates[a][1] -= w2 * mb * ps * us;
+    if (one)
+      rates[a][0] += G * mb * (ua - ub);
+    else {
+      const double uc = dri ? us : (za * ua + zb * ub) / (za + zb + DBL_MIN);
+      rates[a][0] += 2.0 * G * rho[a] * pk[b][PVOL] * (ua - uc);
+    }
+    if (FLAGS & F_ENERGY) rates[a][1] -= fp * us;
   };
 
   each_wall_pair([&](int i, int j, const Wall &w) {

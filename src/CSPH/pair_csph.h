@@ -69,10 +69,10 @@ class PairCSPH : public Pair {
   static constexpr int ngrad_of(bool d3, bool rho) { return (d3 ? 9 : 5) + (rho ? (d3 ? 3 : 2) : 0); }
   int ngrad;
   double *grad;
-  // per-atom inputs of the pair loops in one cache line: vx vy vz rho P c 1/rho m
-  enum { PV = 0, PRHO = 3, PP = 4, PC = 5, PRINV = 6, PM = 7, NPACK = 8 };
+  // per-atom inputs of the pair loops in one cache line: vx vy vz rho P c volume m/rho, m
+  enum { PV = 0, PRHO = 3, PP = 4, PC = 5, PVOL = 6, PM = 7, NPACK = 8 };
   double **pk;
-  double **rates;    // per-atom drho/dt, dE/dt accumulated by the pair (local + ghost)
+  double **rates;    // per-atom drho/dt, m dE/dt accumulated by the pair (local + ghost)
   // the in-range neighbours of the particle being processed, as arrays (refilled for every i,
   // so they stay in L1): the range test is branch-free and the pair loops run over pairs that
   // interact only. Rows of nbcap: dx dy dz r^2 1/r G h_ij
