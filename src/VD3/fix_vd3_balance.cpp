@@ -129,6 +129,8 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
   drift[0] = drift[1] = drift[2] = 0.0;
   mystats[0] = mystats[1] = mystats[2] = 0.0;
 
+  MPI_Comm_dup(world, &gridcomm);
+
   if (comm->me == 0 && !cellfile.empty()) {
     cellfp = fopen(cellfile.c_str(), "w");
     if (!cellfp)
@@ -145,6 +147,7 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
 FixVD3Balance::~FixVD3Balance()
 {
   if (cellfp) fclose(cellfp);
+  MPI_Comm_free(&gridcomm);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -652,16 +655,43 @@ void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double>
 }
 
 /* ----------------------------------------------------------------------
-   the load grid of all ranks in buf from offset on, summed on rank 0; before it, if given,
-   my 8 values of the gather in my slot of the offset part (the other slots zero)
+   the load grid of all ranks in buf from offset on, summed on rank 0 in rank order; before
+   it, if given, every rank's 8 values of the gather in its slot of the offset part (on rank 0).
+   Every rank sends rank 0 only its occupied bins (index, values) and its 8 values, in one
+   message, where a reduction would pass the whole grid (68 kB in the 2-d benchmark) down a
+   tree of large messages.
 ------------------------------------------------------------------------- */
 
 void FixVD3Balance::reduce_grid(std::vector<double> &buf, int offset, int unit, const double *mine)
 {
   fill_grid(buf, offset, unit);
-  if (mine) std::copy(mine, mine + 8, buf.begin() + 8 * comm->me);
-  MPI_Reduce(comm->me ? buf.data() : MPI_IN_PLACE, buf.data(), buf.size(), MPI_DOUBLE, MPI_SUM, 0,
-             world);
+  const int nv = grid.per_bin(), nhead = mine ? 8 : 0;
+  if (comm->me) {
+    std::vector<double> msg(mine, mine + nhead);
+    for (long b = 0; b < grid.bins(); b++) {
+      const double *p = buf.data() + offset + nv * b;
+      if (p[1] <= 0.0) continue;    // no atom in the bin
+      msg.push_back(b);
+      msg.insert(msg.end(), p, p + nv);
+    }
+    MPI_Send(msg.data(), msg.size(), MPI_DOUBLE, 0, 0, gridcomm);
+    return;
+  }
+  if (mine) std::copy(mine, mine + 8, buf.begin());
+  std::vector<double> msg;
+  for (int q = 1; q < comm->nprocs; q++) {
+    MPI_Status status;
+    int n = 0;
+    MPI_Probe(q, 0, gridcomm, &status);
+    MPI_Get_count(&status, MPI_DOUBLE, &n);
+    msg.resize(std::max(n, 1));
+    MPI_Recv(msg.data(), n, MPI_DOUBLE, q, 0, gridcomm, MPI_STATUS_IGNORE);
+    if (mine) std::copy(msg.begin(), msg.begin() + 8, buf.begin() + 8 * q);
+    for (int i = nhead; i + nv < n; i += nv + 1) {
+      double *p = buf.data() + offset + nv * static_cast<long>(msg[i]);
+      for (int k = 0; k < nv; k++) p[k] += msg[i + 1 + k];
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -78,6 +78,7 @@ class FixVD3Balance : public Fix {
   int stale;              // mystats not reduced since the last move
   double mystats[3];      // my ghosts, owned atoms and migrated atoms after the last move
   FILE *cellfp;
+  MPI_Comm gridcomm;     // the grid messages to rank 0 (reduce_grid), apart from LAMMPS's
   VD3::LoadGrid grid;    // trial loads of the last reduction (ngrid > 0)
 
   std::vector<double> owner;    // per-atom owner rank, for dumps

@@ -26,6 +26,8 @@ namespace VD3 {
     // along (not z in 2-d, not the slab axis)
     void setup(const Box &b, int ngen, int nper, int slab);
     long size() const { return nbin * stride; }    // doubles in the summed grid
+    long bins() const { return nbin; }
+    int per_bin() const { return (int) stride; }    // values per bin: load, count, centroid sums
     // add one atom (stored position, unwrapped or not) of load w to a grid buffer
     void add(double *buf, const double *x, double w) const;
     // occupied bins of the summed grid
