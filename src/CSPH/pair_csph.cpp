@@ -564,6 +564,19 @@ template <int KERNEL, int FLAGS, int OUT> void PairCSPH::collect_pairs()
   pair_off[list->inum] = off;
 }
 
+// two doubles in the lanes of one SSE2 register (GCC vector extensions): the order-2 passes
+// work on pairs of values together, lane by lane the scalar operations in their order, so the
+// results are the same bits
+typedef double v2d __attribute__((vector_size(16)));
+typedef long long v2i __attribute__((vector_size(16)));
+static inline v2d load2(const double *p)
+{
+  v2d v;
+  memcpy(&v, p, sizeof(v));
+  return v;
+}
+static inline void store2(double *p, v2d v) { memcpy(p, &v, sizeof(v)); }
+
 /* ----------------------------------------------------------------------
    particle gradients grad f_i = sum_j m_j/rho_j (f_j - f_i) grad_i W_ij of P, v (and rho).
    With several materials (F_MAT) only neighbours of the particle's own material count: a
@@ -613,33 +626,34 @@ template <int FLAGS> void PairCSPH::gradients()
       const double volj = qj[PVOL];
       const double dp = qj[PP] - pi;
       const double dvx = qj[PV] - vxi, dvy = qj[PV + 1] - vyi;
-      double gij[NG];
-      gij[GP] = dp * gx;
-      gij[GP + 1] = dp * gy;
-      gij[GV] = dvx * gx;
-      gij[GV + 1] = dvy * gy;
-      if constexpr (D3) {
-        const double dvz = qj[PV + 2] - vzi;
-        gij[GP + 2] = dp * gz;
-        gij[GV + 2] = dvz * gz;
-        gij[GV + 3] = 0.5 * (dvx * gy + dvy * gx);
-        gij[GV + 4] = 0.5 * (dvx * gz + dvz * gx);
-        gij[GV + 5] = 0.5 * (dvy * gz + dvz * gy);
-      } else {
-        gij[GV + 2] = 0.5 * (dvx * gy + dvy * gx);
-      }
-      if constexpr (RHO) {
-        const double drh = qj[PRHO] - rhoi;
-        gij[GR] = drh * gx;
-        gij[GR + 1] = drh * gy;
-        if constexpr (D3) gij[GR + 2] = drh * gz;
-      }
-      for (int a = 0; a < NG; a++) gi[a] += volj * gij[a];
-      if (newton || j < nlocal) {
-        // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
-        double *gj = gf + NG * j;
-        for (int a = 0; a < NG; a++) gj[a] += voli * gij[a];
-      }
+      // the x, y components in the two lanes of a register (v2d, as in eval), z alone; every
+      // piece is read and written with one width at one place (store forwarding)
+      const v2d gxy = {gx, gy};
+      const v2d tp = dp * gxy, tv = v2d{dvx, dvy} * gxy;
+      const double dvz = D3 ? qj[PV + 2] - vzi : 0.0;
+      const double drh = RHO ? qj[PRHO] - rhoi : 0.0;
+      const v2d to = 0.5 * (v2d{dvx, dvx} * v2d{gy, gz} + v2d{dvy, dvz} * v2d{gx, gx});
+      const double txy = 0.5 * (dvx * gy + dvy * gx), tyz = 0.5 * (dvy * gz + dvz * gy);
+      const v2d tr = drh * gxy;
+      auto add = [&](double *y, double a) {
+        store2(y + GP, load2(y + GP) + a * tp);
+        store2(y + GV, load2(y + GV) + a * tv);
+        if constexpr (D3) {
+          y[GP + 2] += a * (dp * gz);
+          y[GV + 2] += a * (dvz * gz);
+          store2(y + GV + 3, load2(y + GV + 3) + a * to);
+          y[GV + 5] += a * tyz;
+        } else {
+          y[GV + 2] += a * txy;
+        }
+        if constexpr (RHO) {
+          store2(y + GR, load2(y + GR) + a * tr);
+          if constexpr (D3) y[GR + 2] += a * (drh * gz);
+        }
+      };
+      add(gi, volj);
+      // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
+      if (newton || j < nlocal) add(gf + NG * j, voli);
     }
     double *g = gf + NG * i;
     for (int a = 0; a < NG; a++) g[a] += gi[a];
@@ -671,12 +685,9 @@ template <> inline double limit<PairCSPH::VANLEER>(double s, double d)
   return (s * std::fabs(d) + std::fabs(s) * d) / (std::fabs(s) + std::fabs(d) + DBL_MIN);
 }
 
-// order 2 works on i's and j's side of a pair together, in the two lanes of one SSE2 register
-// (lane 0 i, lane 1 j): half the instructions, and van Leer's two divisions in one packed
-// division (divpd costs what one divsd does). Lane by lane the operations and their order are
-// those of the scalar expressions, so the results are the same bits
-typedef double v2d __attribute__((vector_size(16)));
-typedef long long v2i __attribute__((vector_size(16)));
+// the reconstruction works on i's and j's side of a pair together (v2d lane 0 i, lane 1 j):
+// half the instructions, and van Leer's two divisions in one packed division (divpd costs
+// what one divsd does)
 
 // the changes over half the pair distance, sum_a g[a] w[a] for i's and j's gradients
 template <int N> static inline v2d slope_pair(const double *gi, const double *gj, const double *w)
