@@ -130,6 +130,7 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
   mystats[0] = mystats[1] = mystats[2] = 0.0;
 
   MPI_Comm_dup(world, &gridcomm);
+  gridreq = MPI_REQUEST_NULL;
 
   if (comm->me == 0 && !cellfile.empty()) {
     cellfp = fopen(cellfile.c_str(), "w");
@@ -194,14 +195,18 @@ void FixVD3Balance::setup_pre_exchange()
 
   // balancing moves on estimated loads before the run, as fix balance balances at setup;
   // the setup exchange that follows migrates the atoms once
+  // with the grid: one collection of the load grid to rank 0 (posted before the barrier) for
+  // all setup moves and Lloyd steps, which rank 0 makes alone (no collective in them; the
+  // other ranks wait instead of repeating the work)
+  const double tfill = platform::walltime();
+  std::vector<double> buf;
+  if (ngrid) send_grid(buf, 0, 1, nullptr);
+  cost += platform::walltime() - tfill;
   const double t0 = wait_for_all();
   CommVD3 *c = vd3();
   std::vector<double> frac = c->generators_frac();
   if (ngrid) {
-    // one reduction of the load grid for all setup moves and Lloyd steps, which rank 0 makes
-    // alone (no collective in them; the other ranks wait instead of repeating the work)
-    std::vector<double> buf;
-    reduce_grid(buf, 0, 1);
+    collect_grid(buf, 0, 0);
     if (comm->me == 0) {
       grid.collect(buf.data());
       setup_moves(frac);
@@ -407,15 +412,16 @@ void FixVD3Balance::rebalance()
     mine[7] = 1.0;
   }
   drift[0] = drift[1] = drift[2] = 0.0;
+  std::vector<double> all(8 * nprocs), frac(3 * nprocs), weights(nprocs), buf;
+  const bool usegrid = ngrid && niter > 1 && !power;
+  // the last move balanced, so this one likely does too: the gather and the load grid in one
+  // message per rank to rank 0, posted before the barrier
+  const bool early = usegrid && grid_last;
+  if (early) send_grid(buf, 8 * nprocs, 0, mine);
   cost += platform::walltime() - t0;
   t0 = wait_for_all();
-  std::vector<double> all(8 * nprocs), frac(3 * nprocs), weights(nprocs);
-  const bool usegrid = ngrid && niter > 1 && !power;
-  if (usegrid && grid_last) {
-    // the last move balanced, so this one likely does too: the gather and the load grid in
-    // one reduction to rank 0 (my slot, zeros elsewhere)
-    std::vector<double> buf;
-    reduce_grid(buf, 8 * nprocs, 0, mine);
+  if (early) {
+    collect_grid(buf, 8 * nprocs, 8);
     if (comm->me == 0) std::copy(buf.begin(), buf.begin() + 8 * nprocs, all.begin());
     grid_move(buf, 8 * nprocs, all, frac, weights);
   } else {
@@ -424,7 +430,6 @@ void FixVD3Balance::rebalance()
     for (int p = 0; p < nprocs; p++) lsum += all[8 * p], lmax = std::max(lmax, all[8 * p]);
     // a move within thresh needs no grid
     if (usegrid && (lsum > 0.0 ? lmax * nprocs / lsum : 1.0) > thresh) {    // as in move()
-      std::vector<double> buf;
       reduce_grid(buf, 0, 0);
       grid_move(buf, 0, all, frac, weights);
     } else
@@ -659,25 +664,41 @@ void FixVD3Balance::iterate(std::vector<double> &frac, const std::vector<double>
    it, if given, every rank's 8 values of the gather in its slot of the offset part (on rank 0).
    Every rank sends rank 0 only its occupied bins (index, values) and its 8 values, in one
    message, where a reduction would pass the whole grid (68 kB in the 2-d benchmark) down a
-   tree of large messages.
+   tree of large messages. send_grid() posts my message, collect_grid() completes the sum: a
+   move posts it before the barrier, so that it travels while the ranks wait for the slowest.
 ------------------------------------------------------------------------- */
 
 void FixVD3Balance::reduce_grid(std::vector<double> &buf, int offset, int unit, const double *mine)
 {
+  send_grid(buf, offset, unit, mine);
+  collect_grid(buf, offset, mine ? 8 : 0);
+}
+
+void FixVD3Balance::send_grid(std::vector<double> &buf, int offset, int unit, const double *mine)
+{
   fill_grid(buf, offset, unit);
   const int nv = grid.per_bin(), nhead = mine ? 8 : 0;
-  if (comm->me) {
-    std::vector<double> msg(mine, mine + nhead);
-    for (long b = 0; b < grid.bins(); b++) {
-      const double *p = buf.data() + offset + nv * b;
-      if (p[1] <= 0.0) continue;    // no atom in the bin
-      msg.push_back(b);
-      msg.insert(msg.end(), p, p + nv);
-    }
-    MPI_Send(msg.data(), msg.size(), MPI_DOUBLE, 0, 0, gridcomm);
+  if (comm->me == 0) {
+    if (mine) std::copy(mine, mine + 8, buf.begin());
     return;
   }
-  if (mine) std::copy(mine, mine + 8, buf.begin());
+  gridmsg.assign(mine, mine + nhead);
+  for (long b = 0; b < grid.bins(); b++) {
+    const double *p = buf.data() + offset + nv * b;
+    if (p[1] <= 0.0) continue;    // no atom in the bin
+    gridmsg.push_back(b);
+    gridmsg.insert(gridmsg.end(), p, p + nv);
+  }
+  MPI_Isend(gridmsg.data(), gridmsg.size(), MPI_DOUBLE, 0, 0, gridcomm, &gridreq);
+}
+
+void FixVD3Balance::collect_grid(std::vector<double> &buf, int offset, int nhead)
+{
+  if (comm->me) {
+    MPI_Wait(&gridreq, MPI_STATUS_IGNORE);
+    return;
+  }
+  const int nv = grid.per_bin();
   std::vector<double> msg;
   for (int q = 1; q < comm->nprocs; q++) {
     MPI_Status status;
@@ -686,7 +707,7 @@ void FixVD3Balance::reduce_grid(std::vector<double> &buf, int offset, int unit, 
     MPI_Get_count(&status, MPI_DOUBLE, &n);
     msg.resize(std::max(n, 1));
     MPI_Recv(msg.data(), n, MPI_DOUBLE, q, 0, gridcomm, MPI_STATUS_IGNORE);
-    if (mine) std::copy(msg.begin(), msg.begin() + 8, buf.begin() + 8 * q);
+    std::copy(msg.begin(), msg.begin() + nhead, buf.begin() + 8 * q);
     for (int i = nhead; i + nv < n; i += nv + 1) {
       double *p = buf.data() + offset + nv * static_cast<long>(msg[i]);
       for (int k = 0; k < nv; k++) p[k] += msg[i + 1 + k];

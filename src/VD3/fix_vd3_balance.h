@@ -58,6 +58,8 @@ class FixVD3Balance : public Fix {
                const std::vector<double> *bias = nullptr);
   void fill_grid(std::vector<double> &, int, int);
   void reduce_grid(std::vector<double> &, int, int, const double *mine = nullptr);
+  void send_grid(std::vector<double> &, int, int, const double *);
+  void collect_grid(std::vector<double> &, int, int);
   void setup_moves(std::vector<double> &);
   void lloyd(std::vector<double> &, const std::vector<double> &, int);
   void wrap(std::vector<double> &, std::vector<double> &);
@@ -79,6 +81,8 @@ class FixVD3Balance : public Fix {
   double mystats[3];      // my ghosts, owned atoms and migrated atoms after the last move
   FILE *cellfp;
   MPI_Comm gridcomm;     // the grid messages to rank 0 (reduce_grid), apart from LAMMPS's
+  MPI_Request gridreq;   // my grid message (send_grid) until collect_grid
+  std::vector<double> gridmsg;
   VD3::LoadGrid grid;    // trial loads of the last reduction (ngrid > 0)
 
   std::vector<double> owner;    // per-atom owner rank, for dumps
