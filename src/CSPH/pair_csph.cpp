@@ -386,10 +386,8 @@ void PairCSPH::compute(int eflag, int vflag)
   }
   double *drho = hub->drho();
   double *de = hub->de();
-  // summation density: no rate (the pair loop makes none; the walls' would be all there is)
-  const double keep = hub->summation() ? 0.0 : 1.0;
   for (int i = 0; i < nlocal; i++) {
-    drho[i] = keep * rates[i][0];
+    drho[i] = rates[i][0];
     de[i] = rates[i][1] / pk[i][PM];
   }
   if (vflag_fdotr) virial_fdotr_compute();
@@ -664,30 +662,10 @@ template <int FLAGS> void PairCSPH::gradients()
 }
 
 /* ----------------------------------------------------------------------
-   slope limiters on the half-distance change s of a pair, d = (f_j - f_i)/2
+   the reconstruction works on i's and j's side of a pair together (v2d lane 0 i, lane 1 j):
+   half the instructions, and van Leer's two divisions in one packed division (divpd costs
+   what one divsd does)
 ------------------------------------------------------------------------- */
-
-template <int RECON> static inline double limit(double s, double d);
-// branch-free: the signs of s and d are data, a mispredicted branch per pair costs more than
-// the arithmetic
-template <> inline double limit<PairCSPH::MINMOD>(double s, double d)
-{
-  // the one of smaller magnitude if both have one sign, else 0. Written with min and copysign
-  // (bit operations): a select on s d > 0 compiles to a branch that the signs of the data
-  // mispredict
-  const double as = std::fabs(s), ad = std::fabs(d);
-  const double m = as < ad ? as : ad;    // minsd (std::fmin is a call: NaN rules)
-  return 0.5 * (std::copysign(m, s) + std::copysign(m, d));
-}
-template <> inline double limit<PairCSPH::VANLEER>(double s, double d)
-{
-  // harmonic mean 2sd/(s+d) when s, d have one sign, else 0
-  return (s * std::fabs(d) + std::fabs(s) * d) / (std::fabs(s) + std::fabs(d) + DBL_MIN);
-}
-
-// the reconstruction works on i's and j's side of a pair together (v2d lane 0 i, lane 1 j):
-// half the instructions, and van Leer's two divisions in one packed division (divpd costs
-// what one divsd does)
 
 // the changes over half the pair distance, sum_a g[a] w[a] for i's and j's gradients
 template <int N> static inline v2d slope_pair(const double *gi, const double *gj, const double *w)
@@ -697,8 +675,11 @@ template <int N> static inline v2d slope_pair(const double *gi, const double *gj
   return s;
 }
 
-// the limited changes of both sides against d = (f_j - f_i)/2 (limit() lane by lane;
-// copysign(m, s) for m >= 0 is m with the sign bit of s)
+// slope limiters on both sides' half-distance changes s against d = (f_j - f_i)/2: minmod, the
+// one of smaller magnitude if both have one sign, else 0 (min and copysign, i.e. bit
+// operations: copysign(m, s) for m >= 0 is m with the sign bit of s); van Leer, the harmonic
+// mean 2sd/(s+d) when s, d have one sign, else 0. Branch-free: the signs are data, and a
+// mispredicted branch per pair costs more than the arithmetic
 template <int RECON> static inline v2d limit_pair(v2d s, double d)
 {
   const v2i sign = {(long long) 0x8000000000000000ULL, (long long) 0x8000000000000000ULL};
@@ -724,6 +705,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
   constexpr bool RRHO = RECON != FIRST && reconstructs_rho(SOLVER);
   constexpr int NG = ngrad_of(D3, RRHO);
   constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
+  constexpr bool RATE = (FLAGS & F_SUMM) == 0;    // summation density: no density rate
   double *f0 = atom->f[0];
   double *r0 = rates[0];
   const double *q0 = pk[0];
@@ -832,8 +814,6 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
       // decompresses shocked matter), so a light material does not see the mass of a dense one
       // and the dense side keeps its own velocity at the interface. density riemann: u* with the
       // neighbour's volume.
-      // (summation density: no rate)
-      constexpr bool RATE = (FLAGS & F_SUMM) == 0;
       const bool one_type = (FLAGS & (F_DRIEMANN | F_HVAR)) == 0 && itype == jtype;
       double ps, us, uc = 0.0;
       if constexpr (SOLVER == ACOUSTIC && RECON == FIRST) {
@@ -897,7 +877,7 @@ template <int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSPH::eval()
     fi[0] += fxi;
     fi[1] += fyi;
     if (D3) fi[2] += fzi;
-    if ((FLAGS & F_SUMM) == 0) r0[2 * i] += drhoi;
+    if (RATE) r0[2 * i] += drhoi;
     if (FLAGS & F_ENERGY) r0[2 * i + 1] += dei;
   }
 }
@@ -1003,7 +983,6 @@ template <int KERNEL> void PairCSPH::wall_density()
   });
 }
 
-
 template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
 {
   double **x = atom->x;
@@ -1022,6 +1001,7 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
   const Gas *gas = hub->gas_type().data();
   const bool hvar = eta > 0.0;
   const bool dri = hub->density_riemann();
+  const bool summ = hub->summation();
 
   // one mirror problem: particle a (gets the terms) and the image of b
   auto image = [&](int a, int b, const Wall &w) {
@@ -1055,14 +1035,16 @@ template <int SOLVER, int KERNEL, int FLAGS> void PairCSPH::wall_terms()
     f[a][1] -= fp * ey;
     f[a][2] -= fp * ez;
     if (vflag_either) wall_virial(a, fp / r, dx, dy, dz);
-    // density rate as in eval(): one type: kernel-sum derivative, two: neighbour's volume
-    const double za = rho[a] * c[a], zb = rho[b] * c[b];
-    const bool one = !dri && !hvar && ta == tb;
-    if (one)
-      rates[a][0] += G * mb * (ua - ub);
-    else {
-      const double uc = dri ? us : (za * ua + zb * ub) / (za + zb + DBL_MIN);
-      rates[a][0] += 2.0 * G * rho[a] * pk[b][PVOL] * (ua - uc);
+    // density rate as in eval(): one type: kernel-sum derivative, two: neighbour's volume;
+    // none with summation density
+    if (!summ) {
+      if (!dri && !hvar && ta == tb)
+        rates[a][0] += G * mb * (ua - ub);
+      else {
+        const double za = rho[a] * c[a], zb = rho[b] * c[b];
+        const double uc = dri ? us : (za * ua + zb * ub) / (za + zb + DBL_MIN);
+        rates[a][0] += 2.0 * G * rho[a] * pk[b][PVOL] * (ua - uc);
+      }
     }
     if (FLAGS & F_ENERGY) rates[a][1] -= fp * us;
   };
