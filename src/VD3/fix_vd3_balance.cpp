@@ -426,10 +426,8 @@ void FixVD3Balance::rebalance()
     grid_move(buf, 8 * nprocs, all, frac, weights);
   } else {
     MPI_Allgather(mine, 8, MPI_DOUBLE, all.data(), 8, MPI_DOUBLE, world);
-    double lsum = 0.0, lmax = 0.0;
-    for (int p = 0; p < nprocs; p++) lsum += all[8 * p], lmax = std::max(lmax, all[8 * p]);
-    // a move within thresh needs no grid
-    if (usegrid && (lsum > 0.0 ? lmax * nprocs / lsum : 1.0) > thresh) {    // as in move()
+    // a move within thresh needs no grid (move() sets imbalance to the same value)
+    if (usegrid && gathered_imbalance(all, nprocs) > thresh) {
       reduce_grid(buf, 0, 0);
       grid_move(buf, 0, all, frac, weights);
     } else
@@ -441,6 +439,17 @@ void FixVD3Balance::rebalance()
   pending = 1;
   nrebalance += 1.0;
   cost += platform::walltime() - t0;
+}
+
+/* ----------------------------------------------------------------------
+   max/mean of the loads in the gather (the first of every rank's 8 values); 1 without load
+------------------------------------------------------------------------- */
+
+double FixVD3Balance::gathered_imbalance(const std::vector<double> &all, int nprocs)
+{
+  double lsum = 0.0, lmax = 0.0;
+  for (int p = 0; p < nprocs; p++) lsum += all[8 * p], lmax = std::max(lmax, all[8 * p]);
+  return lsum > 0.0 ? lmax * nprocs / lsum : 1.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -481,13 +490,8 @@ void FixVD3Balance::move(const std::vector<double> &all, std::vector<double> &fr
   const int nprocs = comm->nprocs;
   const VD3::Box &box = c->box();
   std::vector<double> load(nprocs);
-  double lsum = 0.0, lmax = 0.0;
-  for (int p = 0; p < nprocs; p++) {
-    load[p] = all[8 * p];
-    lsum += load[p];
-    lmax = std::max(lmax, load[p]);
-  }
-  imbalance = lsum > 0.0 ? lmax * nprocs / lsum : 1.0;
+  for (int p = 0; p < nprocs; p++) load[p] = all[8 * p];
+  imbalance = gathered_imbalance(all, nprocs);
 
   // inside the tolerance only the matter is followed: no balancing move, no migration for it
   const bool balance = imbalance > thresh;
@@ -724,7 +728,8 @@ void FixVD3Balance::fill_grid(std::vector<double> &buf, int offset, int unit)
 {
   CommVD3 *c = vd3();
   grid.setup(c->box(), comm->nprocs, ngrid, c->slab);
-  // every move reduces the whole grid: refuse one that would not fit a message
+  // every move bins into the whole grid and may send all of it: refuse one that would not fit
+  // a message
   if (grid.size() > (1L << 24))
     error->all(FLERR, "Fix vd3/balance grid {} needs {} values per move for {} ranks: use a "
                "smaller grid or grid 0", ngrid, grid.size(), comm->nprocs);

@@ -66,6 +66,7 @@ class FixVD3Balance : public Fix {
   void snapshot();
   void statistics();
   double wait_for_all();
+  static double gathered_imbalance(const std::vector<double> &, int);
   void write_cells();
 
   double comref[3];       // mean position of my atoms after the last exchange
