@@ -60,3 +60,20 @@ def test_move_statistics_reduced_on_request(run, tmp_path):
     for col in STATS.split():
         assert rows[100][0][col] == rows[10][0][col], col
         assert rows[100][-1][col] == rows[10][-1][col], col
+
+
+def test_move_time_and_wait_accumulate(run, tmp_path):
+    # value 5 counts the moves, 6 sums their time, 9 the wait at their starting barrier (both
+    # summed per rank, max over ranks): a move every 10 steps adds one to 5, and 6 and 9 never
+    # decrease (no bound on their size: wall time)
+    deck = _deck(10, 10).replace(f"thermo_style custom step pe {STATS}",
+                                 "thermo_style custom step pe f_b[5] f_b[6] f_b[9]")
+    res = run(deck, nprocs=4, cwd=tmp_path)
+    assert res.ok, res.stdout[-3000:]
+    rows = res.thermo[-1]
+    assert len(rows) == 11
+    moves = [r["f_b[5]"] for r in rows]
+    assert moves == [moves[0] + k for k in range(11)], moves
+    for col in ("f_b[6]", "f_b[9]"):
+        vals = [r[col] for r in rows]
+        assert vals[0] >= 0.0 and all(b >= a for a, b in zip(vals, vals[1:])), (col, vals)
