@@ -7,6 +7,8 @@
 
 #include "comm_vd3.h"
 
+#include "vd3_sparse.h"
+
 #include "atom.h"
 #include "atom_vec.h"
 #include "domain.h"
@@ -239,6 +241,20 @@ const std::vector<VD3::Cell> &CommVD3::all_cells()
   return cells;
 }
 
+/* ---------------------------------------------------------------------- */
+
+std::vector<int> CommVD3::neighbourhood() const
+{
+  std::vector<int> out(search.ring);
+  for (const auto &f : search.faces)
+    for (int q : f)
+      if (q >= 0) out.push_back(q);
+  out.push_back(me);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 /* ----------------------------------------------------------------------
    Domain::set_local_box() clips the sub-box to the box (domain.cpp:383-395); owned atoms
    and neighbor bins need the whole cell. whole = 0: the cell's bounding box, also where it
@@ -400,39 +416,21 @@ void CommVD3::build_links(double cut)
 
   // How many links each rank sends me, from the senders themselves rather than from their
   // link test run on my copies of the cells (which would need the cells near each sender,
-  // not only those near me, and holds only while every copy has the same bits). Every rank
-  // sends its count in a synchronous send to each rank it sends ghosts to, and takes the
-  // counts that arrive until its own sends are matched and then every rank has got that far
-  // (non-blocking barrier): the sparse exchange NBX (Hoefler, Siebert, Lumsdaine 2010), a
-  // message per link partner and no O(P) data.
-  std::vector<MPI_Request> sreq;
+  // not only those near me, and holds only while every copy has the same bits): every rank
+  // sends its count to each rank it sends ghosts to (VD3::sparse_exchange, NBX), a message
+  // per link partner and no O(P) data.
+  std::vector<int> dest;
+  std::vector<std::vector<double>> counts, got;
   for (int i = 0; i < nnear; i++)
     if (i != self && nsendto[i]) {
-      sreq.emplace_back();
-      MPI_Issend(&nsendto[i], 1, MPI_INT, procs[i], 11, world, &sreq.back());
+      dest.push_back(procs[i]);
+      counts.emplace_back(1, static_cast<double>(nsendto[i]));
     }
+  std::vector<int> from;
+  VD3::sparse_exchange(world, 11, dest, counts, from, got);
   std::vector<std::pair<int, int>> recvfrom;    // (rank, links it sends me), ascending
-  MPI_Request barrier = MPI_REQUEST_NULL;
-  bool waiting = false;
-  for (;;) {
-    int flag = 0;
-    MPI_Status status;
-    MPI_Iprobe(MPI_ANY_SOURCE, 11, world, &flag, &status);
-    if (flag) {
-      int n = 0;
-      MPI_Recv(&n, 1, MPI_INT, status.MPI_SOURCE, 11, world, MPI_STATUS_IGNORE);
-      recvfrom.emplace_back(status.MPI_SOURCE, n);
-    }
-    int done = 0;
-    if (!waiting) {
-      MPI_Testall(sreq.size(), sreq.data(), &done, MPI_STATUSES_IGNORE);
-      if (done) MPI_Ibarrier(world, &barrier), waiting = true;
-    } else {
-      MPI_Test(&barrier, &done, MPI_STATUS_IGNORE);
-      if (done) break;
-    }
-  }
-  std::sort(recvfrom.begin(), recvfrom.end());
+  for (std::size_t i = 0; i < from.size(); i++)
+    recvfrom.emplace_back(from[i], static_cast<int>(got[i][0]));
 
   tightto.clear();
   tightfrom.clear();

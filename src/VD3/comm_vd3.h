@@ -60,6 +60,10 @@ class CommVD3 : public CommTiled {
   // only the cells near mine
   const std::vector<VD3::Cell> &all_cells();
   const VD3::Box &box() const { return vbox; }
+  // my cell's face neighbours and theirs, with me, ascending (from the last rebuild; just me
+  // before any): the ranks whose trial generators the centroidal move of fix vd3/balance
+  // follows
+  std::vector<int> neighbourhood() const;
 
   // cells near mine, sub-box, from the current generators and box, for ghost cutoff cut
   void rebuild(double cut);

@@ -11,6 +11,7 @@
 #include "comm.h"
 #include "comm_vd3.h"
 #include "vd3_centroidal.h"
+#include "vd3_sparse.h"
 #include "domain.h"
 #include "error.h"
 #include "input.h"
@@ -26,6 +27,18 @@
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+
+/* ----------------------------------------------------------------------
+   the reduction of the candidates of the cells without load and their donors
+   (VD3::merge_splits), count records of VD3::NSPLIT doubles
+------------------------------------------------------------------------- */
+
+static void merge_split(void *in, void *inout, int *len, MPI_Datatype *)
+{
+  for (int l = 0; l < *len; l++)
+    VD3::merge_splits(static_cast<double *>(in) + l * VD3::NSPLIT,
+                      static_cast<double *>(inout) + l * VD3::NSPLIT);
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -159,6 +172,9 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
 
   MPI_Comm_dup(world, &gridcomm);
   gridreq = MPI_REQUEST_NULL;
+  MPI_Type_contiguous(VD3::NSPLIT, MPI_DOUBLE, &splittype);
+  MPI_Type_commit(&splittype);
+  MPI_Op_create(&merge_split, 1, &splitop);
 
   if (comm->me == 0 && !cellfile.empty()) {
     cellfp = fopen(cellfile.c_str(), "w");
@@ -177,6 +193,8 @@ FixVD3Balance::~FixVD3Balance()
 {
   if (cellfp) fclose(cellfp);
   MPI_Comm_free(&gridcomm);
+  MPI_Op_free(&splitop);
+  MPI_Type_free(&splittype);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -506,74 +524,287 @@ static constexpr double WEIGHT_GAIN = 0.5;
 
 /* ----------------------------------------------------------------------
    the centroidal move: up to nmax steps (VD3::centroidal_step) on trial cells, atoms staying
-   where they are, each from the sums of the atoms every trial cell would own (one allreduce
-   of NSUM values per rank and step). Stops at the first trial within thresh (after at least
+   where they are. Local: every rank follows the trial generators of its neighbourhood (its
+   cell's face neighbours and theirs, CommVD3::neighbourhood()), finds the trial owner of each
+   of its atoms among them, and sends each its sums (VD3::sparse_exchange); from its own sums
+   and fixed-size reductions (loads, spreads, the cells without load and their donors) it
+   makes the step of its own generator and sends the result back to the ranks that sent it
+   sums, i.e. to those that follow it. Stops at the first trial within thresh (after at least
    one step, so that the cells follow the matter; with converge also with every generator
    within 5 % of the cutoff of its centroid and no cell empty); otherwise the trial with the
-   lowest imbalance, which may be the present cells, is kept. Returns the imbalance of the
-   present cells on the trial loads (unit: 1 per atom of the group, see atom_weights).
+   lowest imbalance, which may be the present cells, is kept. One gather of the new generators
+   (4 values per rank) at the end: the comm holds every generator. Returns the imbalance of
+   the present cells on the trial loads (unit: 1 per atom of the group, see atom_weights).
 ------------------------------------------------------------------------- */
 
 double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> &weights,
                                  int nmax, int unit, int converge)
 {
   CommVD3 *c = vd3();
-  const int nprocs = comm->nprocs, nlocal = atom->nlocal;
+  const int me = comm->me, nprocs = comm->nprocs, nlocal = atom->nlocal;
   const VD3::Box &box = c->box();
   double **x = atom->x;
-  int axis[3];
-  for (int k = 0; k < 3; k++) axis[k] = (k < box.dimension && k != c->slab) ? 1 : 0;
+  int axis[3], nact = 0;
+  for (int k = 0; k < 3; k++) {
+    axis[k] = (k < box.dimension && k != c->slab) ? 1 : 0;
+    nact += axis[k];
+  }
   std::vector<double> wat;
   atom_weights(wat, unit);
 
-  std::vector<double> gen(3 * nprocs), part(VD3::NSUM * nprocs), sums(VD3::NSUM * nprocs);
-  std::vector<double> bestfrac = frac, bestw = weights;
-  double best = -1.0, measured = 1.0;
+  // the trial generators I follow (nb ascending; positions ng, weights nw); weights are not
+  // shifted to a minimum of 0 until the end (only differences matter), as that needs all
+  std::vector<int> nb = c->neighbourhood();
+  std::vector<double> ng, nw;
+  for (int q : nb) {
+    double f[3] = {frac[3 * q], frac[3 * q + 1], frac[3 * q + 2]}, g[3];
+    wrap_one(f, g);
+    ng.insert(ng.end(), g, g + 3);
+    nw.push_back(weights[q]);
+  }
+  auto slot = [&nb](int q) {
+    auto it = std::lower_bound(nb.begin(), nb.end(), q);
+    return it != nb.end() && *it == q ? static_cast<int>(it - nb.begin()) : -1;
+  };
+
+  double best = -1.0, measured = 1.0, bestmine[4] = {0.0, 0.0, 0.0, 0.0};
   const double tol = 0.05 * neighbor->cutneighmax;
-  // the trial owner of every atom from the generator bins, starting from its last answer
-  // (at first its present owner, me): a few generators per atom, not all P
-  std::vector<int> guess(nlocal, comm->me);
-  VD3::GenBins bins;
+  std::vector<int> guess(nlocal, me);    // trial owner (rank) of every atom, from its last
+  std::vector<int> order, dest, src;
+  std::vector<double> dist, part;
+  std::vector<std::vector<double>> msg, got;
   for (int it = 0;; it++) {
-    wrap(frac, gen);
-    bins.build(box, nprocs, gen.data());
-    const double wmax = *std::max_element(weights.begin(), weights.end());
-    std::fill(part.begin(), part.end(), 0.0);
+    const int n = nb.size(), self = slot(me);
+    double *gme = ng.data() + 3 * self;
+
+    // the trial owner of every atom among the generators I follow, nearest first: one at
+    // distance D from my generator is nearer in power distance to an atom at r from it than
+    // the best so far (b) only if (D - r)^2 <= b + the largest weight
+    order.resize(n);
+    dist.resize(n);
+    for (int j = 0; j < n; j++) {
+      double d[3] = {ng[3 * j] - gme[0], ng[3 * j + 1] - gme[1], ng[3 * j + 2] - gme[2]};
+      VD3::minimg(box, d);
+      dist[j] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      order[j] = j;
+    }
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return dist[a] < dist[b]; });
+    const double wtop = *std::max_element(nw.begin(), nw.end());
+    part.assign(VD3::NSUM * n, 0.0);
     for (int i = 0; i < nlocal; i++) {
-      const int p = guess[i] =
-          VD3::nearest_binned(box, bins, gen.data(), weights.data(), wmax, x[i], guess[i]);
-      double d[3] = {x[i][0] - gen[3 * p], x[i][1] - gen[3 * p + 1], x[i][2] - gen[3 * p + 2]};
+      const double r = std::sqrt(VD3::powdist(box, x[i], gme, 0.0));
+      int jb = slot(guess[i]);
+      if (jb < 0) jb = self;
+      double pb = VD3::powdist(box, x[i], ng.data() + 3 * jb, nw[jb]);
+      for (int j : order) {
+        const double gap = dist[j] - r;
+        if (gap > 0.0 && gap * gap > (pb + wtop) + 1.0e-12 * (dist[j] * dist[j] + r * r)) break;
+        const double p = VD3::powdist(box, x[i], ng.data() + 3 * j, nw[j]);
+        if (p < pb || (p == pb && nb[j] < nb[jb])) pb = p, jb = j;
+      }
+      guess[i] = nb[jb];
+      const double *g = ng.data() + 3 * jb;
+      double d[3] = {x[i][0] - g[0], x[i][1] - g[1], x[i][2] - g[2]};
       VD3::minimg(box, d);
       for (int k = 0; k < 3; k++)
         if (!axis[k]) d[k] = 0.0;
-      VD3::add_sum(part.data() + VD3::NSUM * p, d, wat[i]);
+      VD3::add_sum(part.data() + VD3::NSUM * jb, d, wat[i]);
     }
-    MPI_Allreduce(part.data(), sums.data(), part.size(), MPI_DOUBLE, MPI_SUM, world);
-    const VD3::CentroidalStats st = VD3::centroidal_stats(nprocs, sums.data());
-    if (it == 0) measured = st.imbalance;
-    const bool within = st.imbalance <= thresh && st.nempty == 0 &&
-        (!converge || st.shift2 <= tol * tol);
+
+    // sums to every generator I follow (zeros too: that is how it knows I follow it)
+    dest.clear();
+    msg.clear();
+    for (int j = 0; j < n; j++)
+      if (j != self) {
+        dest.push_back(nb[j]);
+        msg.emplace_back(part.begin() + VD3::NSUM * j, part.begin() + VD3::NSUM * (j + 1));
+      }
+    VD3::sparse_exchange(gridcomm, 20, dest, msg, src, got);
+    double s[VD3::NSUM];
+    std::copy(part.begin() + VD3::NSUM * self, part.begin() + VD3::NSUM * (self + 1), s);
+    for (const auto &m : got)
+      for (int k = 0; k < VD3::NSUM; k++) s[k] += m[k];
+
+    // the statistics of VD3::centroidal_stats and the step's means, by two fixed-size
+    // reductions
+    const double spread = VD3::cell_spread(s);
+    double shift2 = 0.0;
+    if (s[1] > 0.0)
+      for (int k = 0; k < 3; k++) shift2 += (s[2 + k] / s[1]) * (s[2 + k] / s[1]);
+    double sums4[4] = {s[0], std::max(spread, 0.0), spread >= 0.0 ? 1.0 : 0.0,
+                       s[0] <= 0.0 ? 1.0 : 0.0}, tot[4];
+    double max2[2] = {s[0], shift2}, top[2];
+    MPI_Allreduce(sums4, tot, 4, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(max2, top, 2, MPI_DOUBLE, MPI_MAX, world);
+    const double lsum = tot[0];
+    const double imb = lsum > 0.0 ? top[0] * nprocs / lsum : 1.0;
+    const int nempty = static_cast<int>(tot[3]);
+    if (it == 0) measured = imb;
+    const bool within = imb <= thresh && nempty == 0 && (!converge || top[1] <= tol * tol);
     if (within && (it > 0 || converge)) break;
-    if (best < 0.0 || st.imbalance < best) {
-      best = st.imbalance;
-      bestfrac = frac;
-      bestw = weights;
+    if (best < 0.0 || imb < best) {
+      best = imb;
+      std::copy(gme, gme + 3, bestmine);
+      bestmine[3] = nw[self];
     }
     if (it == nmax) {
-      frac = bestfrac;
-      weights = bestw;
+      std::copy(bestmine, bestmine + 3, gme);
+      nw[self] = bestmine[3];
       break;
     }
-    // the run: a fraction of the way to the centroids at the first step only, then weights
-    // alone; the setup: all the way at every step (see the constants above)
+    if (lsum <= 0.0) continue;    // nothing to balance: the step leaves everything
+
+    // my step. The run: a fraction of the way to the centroids at the first step only, then
+    // weights alone; the setup: all the way at every step (see the constants above)
     const double toward = converge ? 1.0 : (it == 0 ? RUN_LLOYD : 0.0);
-    VD3::centroidal_step(box, axis, nprocs, sums.data(), toward, WEIGHT_GAIN, gen.data(),
-                         weights.data());
-    for (int p = 0; p < nprocs; p++)
-      for (int k = 0; k < 3; k++) frac[3 * p + k] = (gen[3 * p + k] - box.lo[k]) / box.prd[k];
+    const double myspread = spread >= 0.0 ? spread : (tot[2] > 0.0 ? tot[1] / tot[2] : 0.0);
+    if (s[1] > 0.0)
+      for (int k = 0; k < 3; k++) gme[k] += toward * s[2 + k] / s[1];
+    bool fixed = false;
+    std::vector<Split> splits;    // the cells without load of this step and their donors
+    if (nempty > 0) {
+      double cand[VD3::NSPLIT], all[VD3::NSPLIT];
+      VD3::split_record(me, nprocs, s, toward, gme, myspread, nw[self], cand);
+      MPI_Allreduce(cand, all, 1, splittype, splitop, world);
+      for (int i = 0; i < VD3::KSPLIT; i++) {
+        const double *d = all + VD3::SPLIT_DONOR * i;
+        const double *e = all + VD3::KSPLIT * VD3::SPLIT_DONOR + VD3::SPLIT_EMPTY * i;
+        if (d[0] <= 0.0 || e[0] >= nprocs) break;
+        const int ie = static_cast<int>(e[0]), ih = static_cast<int>(d[1]);
+        double ge[3], gh[3];
+        VD3::split_donor(box, axis, d + 2, d[8], d + 5, e + 1, ge, gh);
+        wrap_one(nullptr, ge);
+        wrap_one(nullptr, gh);
+        const int je = slot(ie), jh = slot(ih);
+        if (je >= 0) std::copy(ge, ge + 3, ng.begin() + 3 * je), nw[je] = d[9];
+        if (jh >= 0) std::copy(gh, gh + 3, ng.begin() + 3 * jh), nw[jh] = d[9];
+        if (ie == me || ih == me) fixed = true;
+        splits.push_back({ie, ih, {ge[0], ge[1], ge[2]}, d[9]});
+      }
+    }
+    if (!fixed)
+      nw[self] += VD3::weight_change(s, myspread, lsum / nprocs, nact, WEIGHT_GAIN);
+    wrap_one(nullptr, gme);
+
+    // my new generator to those that follow it; theirs from those I follow
+    update_followers(nb, src, ng, nw);
+    follow_splits(splits, nb, ng, nw);
   }
+
+  // every rank's new generator (the comm holds them all), weights shifted to a minimum of 0
+  const int self = slot(me);
+  double mine[4], wmin = 0.0;
+  for (int k = 0; k < 3; k++) mine[k] = (ng[3 * self + k] - box.lo[k]) / box.prd[k];
+  mine[3] = nw[self];
+  std::vector<double> all(4 * nprocs);
+  MPI_Allgather(mine, 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, world);
+  for (int p = 0; p < nprocs; p++) {
+    for (int k = 0; k < 3; k++) frac[3 * p + k] = all[4 * p + k];
+    weights[p] = all[4 * p + 3];
+    wmin = p ? std::min(wmin, weights[p]) : weights[p];
+  }
+  for (double &w : weights) w -= wmin;
+  std::vector<double> gen(3 * nprocs);
   wrap(frac, gen);
   return measured;
+}
+
+/* ----------------------------------------------------------------------
+   after my step: my generator and weight to every rank that sent me sums (the ranks that
+   follow me), and those of every rank I follow (all of nb but me: I sent each of them sums)
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::update_followers(const std::vector<int> &nb, const std::vector<int> &src,
+                                     std::vector<double> &ng, std::vector<double> &nw)
+{
+  const int me = comm->me;
+  const int self = std::lower_bound(nb.begin(), nb.end(), me) - nb.begin();
+  double mine[4] = {ng[3 * self], ng[3 * self + 1], ng[3 * self + 2], nw[self]};
+  std::vector<double> in(4 * nb.size());
+  std::vector<MPI_Request> req;
+  for (std::size_t j = 0; j < nb.size(); j++)
+    if (nb[j] != me) {
+      req.emplace_back();
+      MPI_Irecv(&in[4 * j], 4, MPI_DOUBLE, nb[j], 21, gridcomm, &req.back());
+    }
+  for (int q : src) {
+    req.emplace_back();
+    MPI_Isend(mine, 4, MPI_DOUBLE, q, 21, gridcomm, &req.back());
+  }
+  if (!req.empty()) MPI_Waitall(req.size(), req.data(), MPI_STATUSES_IGNORE);
+  for (std::size_t j = 0; j < nb.size(); j++)
+    if (nb[j] != me) {
+      std::copy(&in[4 * j], &in[4 * j] + 3, ng.begin() + 3 * j);
+      nw[j] = in[4 * j + 3];
+    }
+}
+
+/* ----------------------------------------------------------------------
+   a cell without load that took half of a donor lives where the donor is now: it follows the
+   donor's neighbourhood from the next step on (the donor sends it: rank, generator, weight
+   of each), and every rank that follows the donor follows it too (its new generator is known
+   to all from the reduction). The sums of the next step tell every rank who follows it.
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::follow_splits(const std::vector<Split> &splits, std::vector<int> &nb,
+                                  std::vector<double> &ng, std::vector<double> &nw)
+{
+  if (splits.empty()) return;
+  const int me = comm->me;
+  struct Entry {
+    int rank;
+    double g[3], w;
+  };
+  std::vector<Entry> set;
+  for (std::size_t j = 0; j < nb.size(); j++)
+    set.push_back({nb[j], {ng[3 * j], ng[3 * j + 1], ng[3 * j + 2]}, nw[j]});
+  std::vector<double> out;
+  MPI_Request req = MPI_REQUEST_NULL;
+  for (const Split &sp : splits) {
+    if (sp.donor == me) {
+      for (const Entry &en : set) {
+        out.push_back(en.rank);
+        out.insert(out.end(), en.g, en.g + 3);
+        out.push_back(en.w);
+      }
+      MPI_Isend(out.data(), out.size(), MPI_DOUBLE, sp.empty, 22, gridcomm, &req);
+    }
+    if (sp.empty == me) {
+      MPI_Status status;
+      int count = 0;
+      MPI_Probe(sp.donor, 22, gridcomm, &status);
+      MPI_Get_count(&status, MPI_DOUBLE, &count);
+      std::vector<double> in(count);
+      MPI_Recv(in.data(), count, MPI_DOUBLE, sp.donor, 22, gridcomm, MPI_STATUS_IGNORE);
+      Entry own = {me, {sp.g[0], sp.g[1], sp.g[2]}, sp.w};
+      for (const Entry &en : set)
+        if (en.rank == me) own = en;    // mine as my step left it
+      set.clear();
+      for (int i = 0; i + 4 < count; i += 5)
+        if (static_cast<int>(in[i]) != me)
+          set.push_back({static_cast<int>(in[i]), {in[i + 1], in[i + 2], in[i + 3]}, in[i + 4]});
+      set.push_back(own);
+    }
+  }
+  // the donors I follow bring their empty cells into my neighbourhood
+  for (const Split &sp : splits) {
+    bool donor = false, empty = false;
+    for (const Entry &en : set) {
+      donor = donor || en.rank == sp.donor;
+      empty = empty || en.rank == sp.empty;
+    }
+    if (donor && !empty) set.push_back({sp.empty, {sp.g[0], sp.g[1], sp.g[2]}, sp.w});
+  }
+  std::sort(set.begin(), set.end(), [](const Entry &a, const Entry &b) { return a.rank < b.rank; });
+  nb.clear();
+  ng.clear();
+  nw.clear();
+  for (const Entry &en : set) {
+    nb.push_back(en.rank);
+    ng.insert(ng.end(), en.g, en.g + 3);
+    nw.push_back(en.w);
+  }
+  if (req != MPI_REQUEST_NULL) MPI_Wait(&req, MPI_STATUS_IGNORE);
 }
 
 /* ----------------------------------------------------------------------
@@ -891,17 +1122,28 @@ void FixVD3Balance::fill_grid(std::vector<double> &buf, int offset, int unit)
 
 void FixVD3Balance::wrap(std::vector<double> &frac, std::vector<double> &gen)
 {
+  for (int p = 0; p < comm->nprocs; p++) wrap_one(&frac[3 * p], &gen[3 * p]);
+}
+
+/* ----------------------------------------------------------------------
+   one generator: box fractions f (wrapped in place) -> position g; f null: from g in place
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::wrap_one(double *f, double *g)
+{
   CommVD3 *c = vd3();
   const VD3::Box &box = c->box();
-  for (int p = 0; p < comm->nprocs; p++)
-    for (int k = 0; k < 3; k++) {
-      double f = frac[3 * p + k];
-      if (box.periodic[k]) f -= std::floor(f);
-      else f = std::min(std::max(f, 1.0e-9), 1.0 - 1.0e-9);
-      if ((k == 2 && box.dimension == 2) || k == c->slab) f = 0.5;
-      frac[3 * p + k] = f;
-      gen[3 * p + k] = box.lo[k] + f * box.prd[k];
-    }
+  double mine[3];
+  if (!f) {
+    f = mine;
+    for (int k = 0; k < 3; k++) f[k] = (g[k] - box.lo[k]) / box.prd[k];
+  }
+  for (int k = 0; k < 3; k++) {
+    if (box.periodic[k]) f[k] -= std::floor(f[k]);
+    else f[k] = std::min(std::max(f[k], 1.0e-9), 1.0 - 1.0e-9);
+    if ((k == 2 && box.dimension == 2) || k == c->slab) f[k] = 0.5;
+    g[k] = box.lo[k] + f[k] * box.prd[k];
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -61,6 +61,15 @@ class FixVD3Balance : public Fix {
   void grid_move(const std::vector<double> &, int, const std::vector<double> &,
                  std::vector<double> &, std::vector<double> &);
   double centroidal(std::vector<double> &, std::vector<double> &, int, int, int);
+  struct Split {
+    int empty, donor;    // a cell without load and the cell it takes half of
+    double g[3], w;      // the empty cell's new generator and weight
+  };
+  void update_followers(const std::vector<int> &, const std::vector<int> &,
+                        std::vector<double> &, std::vector<double> &);
+  void follow_splits(const std::vector<Split> &, std::vector<int> &, std::vector<double> &,
+                     std::vector<double> &);
+  void wrap_one(double *, double *);
   void iterate(std::vector<double> &, const std::vector<double> &, int, int,
                const std::vector<double> *bias = nullptr);
   void fill_grid(std::vector<double> &, int, int);
@@ -88,7 +97,10 @@ class FixVD3Balance : public Fix {
   int stale;              // mystats not reduced since the last move
   double mystats[3];      // my ghosts, owned atoms and migrated atoms after the last move
   FILE *cellfp;
-  MPI_Comm gridcomm;     // the grid messages to rank 0 (reduce_grid), apart from LAMMPS's
+  MPI_Comm gridcomm;     // the grid messages to rank 0 (reduce_grid) and those of the
+                         // centroidal move, apart from LAMMPS's
+  MPI_Datatype splittype;    // the candidates of the cells without load and their donors
+  MPI_Op splitop;
   MPI_Request gridreq;   // my grid message (send_grid) until collect_grid
   std::vector<double> gridmsg;
   VD3::LoadGrid grid;    // trial loads of the last reduction (ngrid > 0)

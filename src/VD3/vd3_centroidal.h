@@ -48,6 +48,35 @@ namespace VD3 {
   CentroidalStats centroidal_step(const Box &b, const int *axis, int ngen, const double *sums,
                                   double toward, double gain, double *gen, double *w);
 
+  // The pieces of centroidal_step for one generator, so that a rank can make the step of its
+  // own generator from its own sums and a few global figures (fix vd3/balance does; the
+  // step of all generators above is these pieces over every generator).
+  // spread of a cell's atoms about their centroid (mean squared offset); -1 below 2 atoms
+  // (none of its own: the step takes the mean of the others')
+  double cell_spread(const double *sums);
+  // weight change of a cell of sums s and spread toward the target load, nact moving axes
+  double weight_change(const double *s, double spread, double target, int nact, double gain);
+  // a cell without load takes half of a donor: c the donor's centroid, off the distance of
+  // the halves' centroids from it, gdonor its generator and gempty the empty cell's (after
+  // the step toward the centroids); the new generators go to ge and gd
+  void split_donor(const Box &b, const int *axis, const double *c, double off,
+                   const double *gdonor, const double *gempty, double *ge, double *gd);
+
+  // The cells without load of a step and their donors in a record of fixed size, which a
+  // reduction over the generators merges: the KSPLIT heaviest cells (load, index, centroid,
+  // generator after the step toward the centroid, offset of the halves, weight) and the
+  // KSPLIT empty cells of lowest index (index, generator). The i-th empty cell takes half of
+  // the i-th heaviest (split_donor), as centroidal_step pairs them when at most KSPLIT cells
+  // are empty; the others wait for a later step.
+  constexpr int KSPLIT = 8, SPLIT_DONOR = 10, SPLIT_EMPTY = 4;
+  constexpr int NSPLIT = KSPLIT * (SPLIT_DONOR + SPLIT_EMPTY);
+  // the record of generator p alone (of ngen): sums s, toward as in the step, g its generator
+  // after the step toward the centroid, spread (the mean for a cell of one atom), weight w
+  void split_record(int p, int ngen, const double *s, double toward, const double *g,
+                    double spread, double w, double *rec);
+  // inout = the merge of in and inout
+  void merge_splits(const double *in, double *inout);
+
 }    // namespace VD3
 }    // namespace LAMMPS_NS
 
