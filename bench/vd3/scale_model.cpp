@@ -16,10 +16,20 @@
 //               travel in messages from the senders in comm vd3: not timed here)
 //   trial_all   one trial step of fix vd3/balance's centroidal move before: the trial owner
 //               of every atom by VD3::nearest over all P (power weights, generators moved)
-//   trial_bins  the same step now: VD3::GenBins of the trial generators, then
-//               VD3::nearest_binned from each atom's last owner (here: home)
+//   trial_bins  the same step with the generator bins (the move of 3a1d0e1): VD3::GenBins
+//               of the trial generators, then VD3::nearest_binned from each atom's last owner
+//   move_all    one whole step of the centroidal move as it was: trial_bins, the sums of
+//               all P trial cells (6 P doubles, which an allreduce over all ranks summed) and
+//               VD3::centroidal_step over all P generators
+//   move_local  the same step now (fix vd3/balance centroidal): VD3::TrialOwners among the
+//               generators of home's neighbourhood (OwnerSearch::neighbourhood: its cell's
+//               face neighbours and theirs), the sums of those cells, and home's own step
+//               (cell_spread, weight_change, its split record merged once); the messages are
+//               counted: sums to every generator followed, and its new generator back from
+//               each (the neighbourhood relation is symmetric)
 // Output: one JSON object per line.
 #include "vd3_cells.h"
+#include "vd3_centroidal.h"
 
 #include <algorithm>
 #include <chrono>
@@ -226,6 +236,58 @@ int main(int argc, char **argv)
   for (int i = 0; i < nall; i++) tdiffer += ta[i] != tc[i];
   differ += tdiffer + link_differ;
 
+  // one whole step of the centroidal move, as it was (over all P) and now (home's own)
+  const int axis[3] = {1, dim > 1 ? 1 : 0, dim > 2 ? 1 : 0};
+  t0 = now();
+  std::vector<double> sums(VD3::NSUM * P, 0.0);
+  for (int i = 0; i < n; i++) {
+    double d[3];
+    for (int k = 0; k < 3; k++) d[k] = x[3 * i + k] - tgen[3 * tc[i] + k];
+    VD3::minimg(b, d);
+    VD3::add_sum(sums.data() + VD3::NSUM * tc[i], d, 1.0);
+  }
+  // the other ranks' sums (their atoms) as the allreduce would bring them: a cell's worth each
+  for (int p = 0; p < P; p++)
+    if (sums[VD3::NSUM * p + 1] == 0.0) sums[VD3::NSUM * p] = sums[VD3::NSUM * p + 1] = nper;
+  const double t_sums_all = now() - t0;
+  std::vector<double> sgen(tgen), sw(tw);
+  t0 = now();
+  VD3::centroidal_step(b, axis, P, sums.data(), 0.3, 0.5, sgen.data(), sw.data());
+  const double t_move_all = t_trial_bins + t_sums_all + (now() - t0);
+
+  t0 = now();
+  VD3::TrialOwners tr;
+  tr.ids = search.neighbourhood(home);
+  for (int q : tr.ids) {
+    tr.g.insert(tr.g.end(), tgen.begin() + 3 * q, tgen.begin() + 3 * q + 3);
+    tr.w.push_back(tw[q]);
+  }
+  const int self = tr.slot(home), nfollow = tr.ids.size();
+  tr.prepare(b, self);
+  std::vector<double> part(VD3::NSUM * nfollow, 0.0);
+  std::vector<int> tl(n);
+  for (int i = 0; i < n; i++) {
+    const int j = tr.find(b, &x[3 * i], self);
+    tl[i] = tr.ids[j];
+    double d[3];
+    for (int k = 0; k < 3; k++) d[k] = x[3 * i + k] - tr.g[3 * j + k];
+    VD3::minimg(b, d);
+    VD3::add_sum(part.data() + VD3::NSUM * j, d, 1.0);
+  }
+  {
+    double *s = part.data() + VD3::NSUM * self, *gme = tr.g.data() + 3 * self;
+    const double spread = VD3::cell_spread(s);
+    for (int k = 0; k < 3; k++) gme[k] += 0.3 * s[2 + k] / s[1];
+    double rec[VD3::NSPLIT], merged[VD3::NSPLIT];
+    VD3::split_record(home, P, s, 0.3, gme, spread, tr.w[self], rec);
+    VD3::split_record(home + 1, P, s, 0.3, gme, spread, tr.w[self], merged);
+    VD3::merge_splits(rec, merged);
+    tr.w[self] += VD3::weight_change(s, spread, nper, dim, 0.5);
+  }
+  const double t_move_local = now() - t0;
+  int ldiffer = 0;
+  for (int i = 0; i < nall; i++) ldiffer += ta[i] != tl[i];
+
   std::printf("{\"dim\": %d, \"P\": %d, \"atoms\": %d, \"compared\": %d, \"moved_away\": %d, "
               "\"owner_all_s\": %.6g, \"owner_ring_s\": %.6g, \"ring_build_s\": %.6g, "
               "\"cells_all_s\": %.6g, \"ring\": %zu, \"wide\": %ld, \"differ\": %d, "
@@ -234,10 +296,12 @@ int main(int argc, char **argv)
               "\"cells_near_s\": %.6g, \"links_near_s\": %.6g, \"bins_s\": %.6g, "
               "\"near\": %.1f, \"whole_box\": %d, \"rhomax\": %.4g, \"links\": %zu, "
               "\"mem_before_bytes\": %zu, \"mem_now_bytes\": %zu, \"link_differ\": %d, "
-              "\"recv_links_all\": %zu}\n",
+              "\"recv_links_all\": %zu, \"move_all_s\": %.6g, \"move_local_s\": %.6g, "
+              "\"follow\": %d, \"local_differ\": %d}\n",
               dim, P, n, nall, away, t_all, t_ring, t_ring_build, t_cells, search.ring.size(),
               search.nwide, differ, (size_t) (4 * P * sizeof(double)), t_trial_all,
               t_trial_bins, t_trial_build, tdiffer, t_links, t_near, t_links_near, t_bins,
-              nnear, mode, rhomax, links_near.size(), mem_before, mem_now, link_differ, recv_links);
+              nnear, mode, rhomax, links_near.size(), mem_before, mem_now, link_differ, recv_links,
+              t_move_all, t_move_local, nfollow, ldiffer);
   return differ ? 2 : 0;
 }

@@ -15,7 +15,8 @@ build/bench.
         [--figure bench/out/vd3/scale_trial.png]
 
 Prints markdown tables (seconds per rank for one reneighbouring's owner search, per rebuild
-and per trial step); every row also checks that both searches of each pair give the same
+and per trial step; one step of the centroidal move, as it was and now, with the bytes per rank);
+every row also checks that both searches of each pair give the same
 owners and both cell builds the same links. The figure (trial step before and now against P) goes to bench/out (ignored by git).
 """
 import argparse
@@ -29,7 +30,8 @@ EXE = REPO / "build" / "bench" / "scale_model"
 
 def build():
     EXE.parent.mkdir(parents=True, exist_ok=True)
-    src = [REPO / "bench" / "vd3" / "scale_model.cpp", REPO / "src" / "VD3" / "vd3_cells.cpp"]
+    src = [REPO / "bench" / "vd3" / "scale_model.cpp", REPO / "src" / "VD3" / "vd3_cells.cpp",
+           REPO / "src" / "VD3" / "vd3_centroidal.cpp"]
     if EXE.exists() and all(EXE.stat().st_mtime > s.stat().st_mtime for s in src):
         return
     subprocess.run(["g++", "-O2", "-std=c++17", f"-I{REPO / 'src' / 'VD3'}",
@@ -53,7 +55,7 @@ def run(dim, P, atoms, repeat):
         else:
             for k in ("owner_all_s", "owner_ring_s", "ring_build_s", "cells_all_s",
                       "trial_all_s", "trial_bins_s", "trial_bins_build_s", "links_all_s",
-                      "cells_near_s", "links_near_s", "bins_s"):
+                      "cells_near_s", "links_near_s", "bins_s", "move_all_s", "move_local_s"):
                 best[k] = min(best[k], row[k])
     return best
 
@@ -94,8 +96,31 @@ def main():
     for r in rows:
         print(f"| {r['dim']} | {r['P']} | {r['trial_all_s']:.3g} | {r['trial_bins_s']:.3g} | "
               f"{r['trial_bins_build_s']:.2g} |")
+    print()
+    print(move_table(rows))
     if args.figure:
         figure(rows, Path(args.figure))
+
+
+def move_table(rows):
+    """one step of the centroidal move per rank: time and messages, as it was and now.
+
+    Bytes per rank and step: as it was, an allreduce of 6 P doubles (a reduce-scatter and an
+    allgather move about twice its size through every rank); now, 6 doubles of sums to every
+    generator followed and 4 back from each, plus two allreduces of 4 and 2 doubles. Once per
+    move, now: the allgather of the new generators (4 doubles per rank), received by every
+    rank, because the comm still holds all P."""
+    out = ["| dim | P | move step, as it was: all P (s) | now: own step (s) | generators "
+           "followed | trial owners beyond them | bytes per rank and step, as it was | now | "
+           "now, once per move: the gather of the generators |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        before = 2 * 6 * r["P"] * 8
+        now = (r["follow"] - 1) * (6 + 4) * 8 + 6 * 8
+        out.append(f"| {r['dim']} | {r['P']} | {r['move_all_s']:.3g} | {r['move_local_s']:.3g} "
+                   f"| {r['follow']} | {r['local_differ']} of {r['compared']} | {before:,} | "
+                   f"{now:,} | {4 * 8 * r['P']:,} |")
+    return "\n".join(out)
 
 
 def figure(rows, path):

@@ -245,14 +245,7 @@ const std::vector<VD3::Cell> &CommVD3::all_cells()
 
 std::vector<int> CommVD3::neighbourhood() const
 {
-  std::vector<int> out(search.ring);
-  for (const auto &f : search.faces)
-    for (int q : f)
-      if (q >= 0) out.push_back(q);
-  out.push_back(me);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+  return search.neighbourhood(me);
 }
 
 /* ----------------------------------------------------------------------

@@ -552,56 +552,34 @@ double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> 
   std::vector<double> wat;
   atom_weights(wat, unit);
 
-  // the trial generators I follow (nb ascending; positions ng, weights nw); weights are not
+  // the trial generators I follow (ascending ranks, positions, weights); weights are not
   // shifted to a minimum of 0 until the end (only differences matter), as that needs all
-  std::vector<int> nb = c->neighbourhood();
-  std::vector<double> ng, nw;
+  VD3::TrialOwners tr;
+  std::vector<int> &nb = tr.ids;
+  std::vector<double> &ng = tr.g, &nw = tr.w;
+  nb = c->neighbourhood();
   for (int q : nb) {
     double f[3] = {frac[3 * q], frac[3 * q + 1], frac[3 * q + 2]}, g[3];
     wrap_one(f, g);
     ng.insert(ng.end(), g, g + 3);
     nw.push_back(weights[q]);
   }
-  auto slot = [&nb](int q) {
-    auto it = std::lower_bound(nb.begin(), nb.end(), q);
-    return it != nb.end() && *it == q ? static_cast<int>(it - nb.begin()) : -1;
-  };
 
   double best = -1.0, measured = 1.0, bestmine[4] = {0.0, 0.0, 0.0, 0.0};
   const double tol = 0.05 * neighbor->cutneighmax;
   std::vector<int> guess(nlocal, me);    // trial owner (rank) of every atom, from its last
-  std::vector<int> order, dest, src;
-  std::vector<double> dist, part;
+  std::vector<int> dest, src;
+  std::vector<double> part;
   std::vector<std::vector<double>> msg, got;
+  bool followers_known = false;
   for (int it = 0;; it++) {
-    const int n = nb.size(), self = slot(me);
+    const int n = nb.size(), self = tr.slot(me);
     double *gme = ng.data() + 3 * self;
-
-    // the trial owner of every atom among the generators I follow, nearest first: one at
-    // distance D from my generator is nearer in power distance to an atom at r from it than
-    // the best so far (b) only if (D - r)^2 <= b + the largest weight
-    order.resize(n);
-    dist.resize(n);
-    for (int j = 0; j < n; j++) {
-      double d[3] = {ng[3 * j] - gme[0], ng[3 * j + 1] - gme[1], ng[3 * j + 2] - gme[2]};
-      VD3::minimg(box, d);
-      dist[j] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      order[j] = j;
-    }
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return dist[a] < dist[b]; });
-    const double wtop = *std::max_element(nw.begin(), nw.end());
+    tr.prepare(box, self);
     part.assign(VD3::NSUM * n, 0.0);
     for (int i = 0; i < nlocal; i++) {
-      const double r = std::sqrt(VD3::powdist(box, x[i], gme, 0.0));
-      int jb = slot(guess[i]);
-      if (jb < 0) jb = self;
-      double pb = VD3::powdist(box, x[i], ng.data() + 3 * jb, nw[jb]);
-      for (int j : order) {
-        const double gap = dist[j] - r;
-        if (gap > 0.0 && gap * gap > (pb + wtop) + 1.0e-12 * (dist[j] * dist[j] + r * r)) break;
-        const double p = VD3::powdist(box, x[i], ng.data() + 3 * j, nw[j]);
-        if (p < pb || (p == pb && nb[j] < nb[jb])) pb = p, jb = j;
-      }
+      int jb = tr.slot(guess[i]);
+      jb = tr.find(box, x[i], jb < 0 ? self : jb);
       guess[i] = nb[jb];
       const double *g = ng.data() + 3 * jb;
       double d[3] = {x[i][0] - g[0], x[i][1] - g[1], x[i][2] - g[2]};
@@ -611,7 +589,9 @@ double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> 
       VD3::add_sum(part.data() + VD3::NSUM * jb, d, wat[i]);
     }
 
-    // sums to every generator I follow (zeros too: that is how it knows I follow it)
+    // sums to every generator I follow (zeros too: that is how it knows I follow it). Who
+    // follows me changes only where cells were split: at the first step and after a split
+    // the sparse exchange tells me, otherwise I know whom to expect
     dest.clear();
     msg.clear();
     for (int j = 0; j < n; j++)
@@ -619,7 +599,11 @@ double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> 
         dest.push_back(nb[j]);
         msg.emplace_back(part.begin() + VD3::NSUM * j, part.begin() + VD3::NSUM * (j + 1));
       }
-    VD3::sparse_exchange(gridcomm, 20, dest, msg, src, got);
+    if (!followers_known) {
+      VD3::sparse_exchange(gridcomm, 20, dest, msg, src, got);
+      followers_known = true;
+    } else
+      exchange_known(dest, msg, src, got);
     double s[VD3::NSUM];
     std::copy(part.begin() + VD3::NSUM * self, part.begin() + VD3::NSUM * (self + 1), s);
     for (const auto &m : got)
@@ -675,7 +659,7 @@ double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> 
         VD3::split_donor(box, axis, d + 2, d[8], d + 5, e + 1, ge, gh);
         wrap_one(nullptr, ge);
         wrap_one(nullptr, gh);
-        const int je = slot(ie), jh = slot(ih);
+        const int je = tr.slot(ie), jh = tr.slot(ih);
         if (je >= 0) std::copy(ge, ge + 3, ng.begin() + 3 * je), nw[je] = d[9];
         if (jh >= 0) std::copy(gh, gh + 3, ng.begin() + 3 * jh), nw[jh] = d[9];
         if (ie == me || ih == me) fixed = true;
@@ -689,10 +673,11 @@ double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> 
     // my new generator to those that follow it; theirs from those I follow
     update_followers(nb, src, ng, nw);
     follow_splits(splits, nb, ng, nw);
+    if (!splits.empty()) followers_known = false;    // the same on every rank
   }
 
   // every rank's new generator (the comm holds them all), weights shifted to a minimum of 0
-  const int self = slot(me);
+  const int self = tr.slot(me);
   double mine[4], wmin = 0.0;
   for (int k = 0; k < 3; k++) mine[k] = (ng[3 * self + k] - box.lo[k]) / box.prd[k];
   mine[3] = nw[self];
@@ -707,6 +692,29 @@ double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> 
   std::vector<double> gen(3 * nprocs);
   wrap(frac, gen);
   return measured;
+}
+
+/* ----------------------------------------------------------------------
+   msg[i] to dest[i] and one message of the same length from each of src (the ranks known to
+   send me one), received in the order of src
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::exchange_known(const std::vector<int> &dest,
+                                   const std::vector<std::vector<double>> &msg,
+                                   const std::vector<int> &src,
+                                   std::vector<std::vector<double>> &got)
+{
+  std::vector<MPI_Request> req;
+  got.assign(src.size(), std::vector<double>(VD3::NSUM));
+  for (std::size_t i = 0; i < src.size(); i++) {
+    req.emplace_back();
+    MPI_Irecv(got[i].data(), VD3::NSUM, MPI_DOUBLE, src[i], 20, gridcomm, &req.back());
+  }
+  for (std::size_t i = 0; i < dest.size(); i++) {
+    req.emplace_back();
+    MPI_Isend(msg[i].data(), msg[i].size(), MPI_DOUBLE, dest[i], 20, gridcomm, &req.back());
+  }
+  if (!req.empty()) MPI_Waitall(req.size(), req.data(), MPI_STATUSES_IGNORE);
 }
 
 /* ----------------------------------------------------------------------

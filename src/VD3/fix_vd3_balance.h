@@ -65,6 +65,8 @@ class FixVD3Balance : public Fix {
     int empty, donor;    // a cell without load and the cell it takes half of
     double g[3], w;      // the empty cell's new generator and weight
   };
+  void exchange_known(const std::vector<int> &, const std::vector<std::vector<double>> &,
+                      const std::vector<int> &, std::vector<std::vector<double>> &);
   void update_followers(const std::vector<int> &, const std::vector<int> &,
                         std::vector<double> &, std::vector<double> &);
   void follow_splits(const std::vector<Split> &, std::vector<int> &, std::vector<double> &,

@@ -345,6 +345,20 @@ void VD3::OwnerSearch::set_ring(const CellSet &cells, int home)
 
 /* ---------------------------------------------------------------------- */
 
+std::vector<int> VD3::OwnerSearch::neighbourhood(int home) const
+{
+  std::vector<int> out(ring);
+  for (const auto &f : faces)
+    for (int q : f)
+      if (q >= 0) out.push_back(q);
+  out.push_back(home);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+
 int VD3::OwnerSearch::find(const Box &b, const double *gen, const double *w,
                            const double *x) const
 {

@@ -188,6 +188,9 @@ namespace VD3 {
       set_ring(cells, home);
     }
     int find(const Box &b, const double *gen, const double *w, const double *x) const;
+    // the ring and the face neighbours of its cells, with home, ascending (home alone before
+    // set_ring)
+    std::vector<int> neighbourhood(int home) const;
   };
 
   // cell of generator `which` among ngen generators (xyz triples), power weights w (may be 0)

@@ -198,3 +198,36 @@ void VD3::merge_splits(const double *a, double *b)
   }
   std::copy(out, out + NSPLIT, b);
 }
+
+/* ---------------------------------------------------------------------- */
+
+void VD3::TrialOwners::prepare(const Box &b, int self)
+{
+  me = self;
+  const int n = ids.size();
+  const double *gme = g.data() + 3 * self;
+  order.resize(n);
+  dist.resize(n);
+  for (int j = 0; j < n; j++) {
+    double d[3] = {g[3 * j] - gme[0], g[3 * j + 1] - gme[1], g[3 * j + 2] - gme[2]};
+    minimg(b, d);
+    dist[j] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    order[j] = j;
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int c) { return dist[a] < dist[c]; });
+  wtop = n ? *std::max_element(w.begin(), w.end()) : 0.0;
+}
+
+int VD3::TrialOwners::find(const Box &b, const double *x, int jb) const
+{
+  const double r = std::sqrt(powdist(b, x, g.data() + 3 * me, 0.0));
+  double pb = powdist(b, x, g.data() + 3 * jb, w[jb]);
+  for (int j : order) {
+    const double gap = dist[j] - r;
+    // a round-off margin on the bound, so that a tie is never skipped
+    if (gap > 0.0 && gap * gap > (pb + wtop) + 1.0e-12 * (dist[j] * dist[j] + r * r)) break;
+    const double p = powdist(b, x, g.data() + 3 * j, w[j]);
+    if (p < pb || (p == pb && ids[j] < ids[jb])) pb = p, jb = j;
+  }
+  return jb;
+}

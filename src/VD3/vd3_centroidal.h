@@ -17,6 +17,8 @@
 
 #include "vd3_cells.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 namespace VD3 {
 
@@ -47,6 +49,33 @@ namespace VD3 {
   // that balances a round cell among equal neighbours, shared half and half with them)
   CentroidalStats centroidal_step(const Box &b, const int *axis, int ngen, const double *sums,
                                   double toward, double gain, double *gen, double *w);
+
+  // The trial owners of a rank's atoms among the generators it follows (a neighbourhood of its
+  // own: ids ascending, positions g, weights w): the one of least power distance, ties to the
+  // lowest id. Searched nearest first from the rank's own generator: one at distance D from
+  // it is nearer to an atom at r from it than the best b so far only if (D - r)^2 <= b + the
+  // largest weight, so an atom inside its cell's ring costs a few distances.
+  class TrialOwners {
+   public:
+    std::vector<int> ids;
+    std::vector<double> g, w;
+    // after any change of g or w: the order from generator ids[self]
+    void prepare(const Box &b, int self);
+    // slot (index into ids) of the owner of x, starting from slot guess
+    int find(const Box &b, const double *x, int guess) const;
+    // slot of id q, -1 if not followed
+    int slot(int q) const
+    {
+      auto it = std::lower_bound(ids.begin(), ids.end(), q);
+      return it != ids.end() && *it == q ? static_cast<int>(it - ids.begin()) : -1;
+    }
+
+   private:
+    int me = 0;
+    double wtop = 0.0;
+    std::vector<int> order;
+    std::vector<double> dist;
+  };
 
   // The pieces of centroidal_step for one generator, so that a rank can make the step of its
   // own generator from its own sums and a few global figures (fix vd3/balance does; the
