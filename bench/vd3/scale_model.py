@@ -12,7 +12,7 @@ build/bench.
 
     build/venv/bin/python bench/vd3/scale_model.py [--P 64 1024 16384 65536] [--dims 2 3]
         [--atoms 5000] [--repeat 2] [--out build/bench/scale_model.json]
-        [--figure bench/out/vd3/scale_trial.png]
+        [--figure bench/out/vd3/scale_trial.png] [--md bench/vd3/results/scale_move.md]
 
 Prints markdown tables (seconds per rank for one reneighbouring's owner search, per rebuild
 and per trial step; one step of the centroidal move, as it was and now, with the bytes per rank);
@@ -68,6 +68,7 @@ def main():
     ap.add_argument("--repeat", type=int, default=2)
     ap.add_argument("--out", default=str(REPO / "build" / "bench" / "scale_model.json"))
     ap.add_argument("--figure", default=str(REPO / "bench" / "out" / "vd3" / "scale_trial.png"))
+    ap.add_argument("--md", help="also write the table of the move step to this markdown file")
     args = ap.parse_args()
     build()
     rows = [run(d, P, args.atoms, args.repeat) for d in args.dims for P in args.P]
@@ -98,6 +99,13 @@ def main():
               f"{r['trial_bins_build_s']:.2g} |")
     print()
     print(move_table(rows))
+    if args.md:
+        Path(args.md).write_text(
+            "# Scale model: one step of the centroidal move per rank (`scale_model.py`)\n\n"
+            f"    build/venv/bin/python bench/vd3/scale_model.py --repeat {args.repeat} "
+            f"--md bench/vd3/results/scale_move.md\n\n"
+            f"{args.atoms} atoms per rank, best of {args.repeat} on a shared machine; bytes "
+            "counted, not timed (see bench/vd3/README.md).\n\n" + move_table(rows) + "\n")
     if args.figure:
         figure(rows, Path(args.figure))
 
