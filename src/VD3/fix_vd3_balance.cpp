@@ -46,7 +46,7 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), mode(-1), measure(COUNT), power(0), scale_distance(0), face_area(0), niter(-1), ninitial(-1), nlloyd(0),
     initial_done(0), ngrid(0), grid_last(1), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.03), compact(0.0), cap(0.25), gain(0.25), ivar(-1),
     imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0), waited(0.0),
-    work_last(0.0), wall_last(0.0), pending(0), stale(0), cellfp(nullptr)
+    work_last(0.0), wall_last(0.0), followed(0.0), pending(0), stale(0), cellfp(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix vd3/balance", error);
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -157,7 +157,7 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
   next_reneighbor = -1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 9;
+  size_vector = 10;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
@@ -572,6 +572,7 @@ double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> 
   std::vector<double> part;
   std::vector<std::vector<double>> msg, got;
   bool followers_known = false;
+  followed = 0.0;
   for (int it = 0;; it++) {
     const int n = nb.size(), self = tr.slot(me);
     double *gme = ng.data() + 3 * self;
@@ -599,6 +600,7 @@ double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> 
         dest.push_back(nb[j]);
         msg.emplace_back(part.begin() + VD3::NSUM * j, part.begin() + VD3::NSUM * (j + 1));
       }
+    followed = std::max(followed, static_cast<double>(dest.size()));
     if (!followers_known) {
       VD3::sparse_exchange(gridcomm, 20, dest, msg, src, got);
       followers_known = true;
@@ -1244,8 +1246,10 @@ double FixVD3Balance::compute_scalar()
    1 imbalance, 2 atoms migrated at the last rebalance, 3 max and 4 total ghost atoms after it,
    5 rebalances so far, 6 their wall time (s; fix + cell rebuild, max over ranks),
    7 fewest and 8 most atoms owned by a rank after the last rebalance, 9 the wait for the
-   slowest rank at the start of the moves (s, max over ranks; wait_for_all). 2-4, 7, 8 are
-   reduced here, at the first request after a move (statistics()), not by the move.
+   slowest rank at the start of the moves (s, max over ranks; wait_for_all), 10 the most
+   ranks a rank sent the sums of a step of the last centroidal move to (max over ranks; 0
+   for the shift move). 2-4, 7, 8 are reduced here, at the first request after a move
+   (statistics()), not by the move.
 ------------------------------------------------------------------------- */
 
 double FixVD3Balance::compute_vector(int i)
@@ -1270,6 +1274,11 @@ double FixVD3Balance::compute_vector(int i)
       double tmax;
       MPI_Allreduce(&waited, &tmax, 1, MPI_DOUBLE, MPI_MAX, world);
       return tmax;
+    }
+    case 9: {
+      double most;
+      MPI_Allreduce(&followed, &most, 1, MPI_DOUBLE, MPI_MAX, world);
+      return most;
     }
     default: {
       // summed on each rank, max over ranks only here: no collective per rebalance

@@ -95,6 +95,7 @@ class FixVD3Balance : public Fix {
   double nrebalance, cost;
   double waited;          // at the barrier before the moves (wait_for_all)
   double work_last, wall_last;
+  double followed;        // most ranks I sent the sums of a step to in the last centroidal move
   int pending;
   int stale;              // mystats not reduced since the last move
   double mystats[3];      // my ghosts, owned atoms and migrated atoms after the last move

@@ -216,7 +216,8 @@ def test_local_cells_equal_brick(run, tmp_path, deck, zone):
     ref = run(deck + steps, nprocs=16, cwd=tmp_path / "brick")
     assert ref.ok, ref.stdout[-2000:] + ref.stderr[-2000:]
     res = run(deck + f"vd3 init random 4821 zone {zone}\nfix b all vd3/balance 50\n"
-              + tag_dump(100) + steps + "vd3 stats\n", nprocs=16, cwd=tmp_path / "vd3")
+              + tag_dump(100) + steps + "vd3 stats\nprint 'move followed $(f_b[10])'\n",
+              nprocs=16, cwd=tmp_path / "vd3")
     assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
     assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-9)
     natoms = int(ref.thermo[-1][0]["Atoms"])
@@ -225,3 +226,7 @@ def test_local_cells_equal_brick(run, tmp_path, deck, zone):
     mean, most, nprocs, whole = CELLS.findall(res.stdout)[-1]
     assert int(nprocs) == 16 and int(whole) == 0
     assert 2 <= float(mean) and int(most) <= 10
+    # the centroidal move's steps: sums to the generators of a rank's neighbourhood (its cell's
+    # face neighbours and theirs) only, not to all 15 other ranks
+    followed = float(re.findall(r"move followed (\S+)", res.stdout)[-1])
+    assert 2 <= followed <= 10
