@@ -97,7 +97,7 @@ namespace VD3 {
   // KSPLIT empty cells of lowest index (index, generator). The i-th empty cell takes half of
   // the i-th heaviest (split_donor), as centroidal_step pairs them when at most KSPLIT cells
   // are empty; the others wait for a later step.
-  constexpr int KSPLIT = 8, SPLIT_DONOR = 10, SPLIT_EMPTY = 4;
+  constexpr int KSPLIT = 64, SPLIT_DONOR = 10, SPLIT_EMPTY = 4;
   constexpr int NSPLIT = KSPLIT * (SPLIT_DONOR + SPLIT_EMPTY);
   // the record of generator p alone (of ngen): sums s, toward as in the step, g its generator
   // after the step toward the centroid, spread (the mean for a cell of one atom), weight w

@@ -136,4 +136,4 @@ TEST(CentroidalLocal, PiecesMakeTheStepOfAll) { compare(40, 3, 3); }
 
 TEST(CentroidalLocal, NoEmptyCells) { compare(40, 0, 0); }
 
-TEST(CentroidalLocal, MoreEmptyCellsThanARecordHolds) { compare(60, 12, KSPLIT); }
+TEST(CentroidalLocal, MoreEmptyCellsThanARecordHolds) { compare(200, 80, KSPLIT); }
