@@ -31,10 +31,12 @@ std::vector<FieldSpec> Strength::fields() const
   // evaluation (from the contact velocities), csph_epsdot its equivalent strain rate;
   // csph_vgrad_eval the one the evaluation of a step reads on ghosts too (the tangential
   // velocities at the contact: csph_flux.h): csph_vgrad as the step began, kept apart so that
-  // a run that continues re-evaluates its last step with the same one
+  // a run that continues re-evaluates its last step with the same one; csph_yield_eval 1 where
+  // the evaluation state was returned to the yield surface (the pair style reads it on ghosts
+  // too: the density of a yielding pair in tension, pair_csph_flux.h)
   return {{"csph_S", 6},        {"csph_S_eval", 6, true}, {"csph_dS", 6},
           {"csph_vgrad", 9},    {"csph_vgrad_eval", 9, true}, {"csph_epsp", 0},
-          {"csph_epsdot", 0}};
+          {"csph_epsdot", 0},   {"csph_yield_eval", 0, true}};
 }
 
 const std::vector<std::string> &LAMMPS_NS::CSPH::strength_model_names()

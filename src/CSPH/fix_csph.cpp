@@ -60,7 +60,7 @@ static const std::vector<CSPH::FieldSpec> &hub_fields()
 FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), id_state(nullptr), summation_pending(false), summation_deficient(false),
     nmax_fpair(0), fpair(nullptr), strength_flag(false), is(-1), ise(-1), ids(-1), ivg(-1), ivge(-1), iepsp(-1),
-    iepsdot(-1), idmg(-1), ibrk(-1), ibulke(-1), ibulk(-1), idnl(-1), idde(-1), dt_first(0.0), dt_pending(false),
+    iepsdot(-1), iyld(-1), idmg(-1), ibrk(-1), ibulke(-1), ibulk(-1), idnl(-1), idde(-1), dt_first(0.0), dt_pending(false),
     setup_mode(SETUP_NONE), have_state(false), state_hash(0), dt_next(0.0)
 {
   const std::string units = update->unit_style;

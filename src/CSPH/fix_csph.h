@@ -109,6 +109,8 @@ class FixCSPH : public Fix {
   // pairs that have broken, nullptr in a run without the rule
   bool fracture_requested() const;
   double *broken() const;
+  // per atom (local + ghost) 1 where the evaluation state of the step yields (strength_predict)
+  const double *yielding() const;
 
  private:
   char *id_state;    // internal fix property/atom
@@ -132,7 +134,7 @@ class FixCSPH : public Fix {
 
   // solids (fix_csph_solid.cpp)
   bool strength_flag;
-  int is, ise, ids, ivg, ivge, iepsp, iepsdot;    // fields of the strength models
+  int is, ise, ids, ivg, ivge, iepsp, iepsdot, iyld;    // fields of the strength models
   int idmg;                                        // of the damage models (-1: none)
   int ibrk;                                        // of the fracture rules (-1: none)
   int ibulke, ibulk;                               // JH-2 bulking pressure: the step's, the state's

@@ -41,6 +41,7 @@ double **FixCSPH::velocity_gradient() const { return atom->darray[ivg]; }
 double **FixCSPH::velocity_gradient_eval() const { return atom->darray[ivge]; }
 const double *FixCSPH::damage() const { return idmg >= 0 ? atom->dvector[idmg] : nullptr; }
 double *FixCSPH::broken() const { return ibrk >= 0 ? atom->dvector[ibrk] : nullptr; }
+const double *FixCSPH::yielding() const { return atom->dvector[iyld]; }
 
 bool FixCSPH::fracture_requested() const
 {
@@ -79,7 +80,8 @@ void FixCSPH::init_strength()
   ivge = atom->find_custom("csph_vgrad_eval", flag, cols);
   iepsp = atom->find_custom("csph_epsp", flag, cols);
   iepsdot = atom->find_custom("csph_epsdot", flag, cols);
-  if (is < 0 || ise < 0 || ids < 0 || ivg < 0 || ivge < 0 || iepsp < 0 || iepsdot < 0)
+  iyld = atom->find_custom("csph_yield_eval", flag, cols);
+  if (is < 0 || ise < 0 || ids < 0 || ivg < 0 || ivge < 0 || iepsp < 0 || iepsdot < 0 || iyld < 0)
     error->all(FLERR, "Fix csph: the per-atom fields of the strength models are missing");
   idmg = ibulke = ibulk = idnl = idde = -1;
   if (material.damage()) {
@@ -180,9 +182,10 @@ void FixCSPH::strength_predict(double dtf)
   double **ds = atom->darray[ids];
   const double *epsp = atom->dvector[iepsp];
   const double *ee = e_eval();
+  double *yld = atom->dvector[iyld];
   each_solid([&](int i, double g) {
     for (int k = 0; k < NSTRESS; k++) se[i][k] = s[i][k] + dtf * ds[i][k];
-    radial_return(se[i], yield_of(i, ee[i], epsp[i]), g);
+    yld[i] = radial_return(se[i], yield_of(i, ee[i], epsp[i]), g) > 0.0 ? 1.0 : 0.0;
   });
 }
 

@@ -101,8 +101,9 @@ class PairCSPH : public Pair {
   // (6: xx yy zz xy xz yz), NVG per atom, summed over the pairs and sent back to the owners;
   // the gradient is sum . B^-1 (exact for a linear velocity field also where the kernel is cut
   // by a free surface: a spinning free disk)
-  // QS_PF: the P* floor; QS_WREF: the kernel value at the particle's spacing (V^(1/d))
-  enum { QS_S = 0, QS_ZS = 6, QS_L = 7, QS_PF = 16, QS_WREF = 17, NQS = 18 };
+  // QS_PF: the P* floor; QS_WREF: the kernel value at the particle's spacing (V^(1/d));
+  // QS_YLD: 1 if the particle's evaluation state yields
+  enum { QS_S = 0, QS_ZS = 6, QS_L = 7, QS_PF = 16, QS_WREF = 17, QS_YLD = 18, NQS = 19 };
   enum { VG_B = 9, NVG = 15 };
   void finish_velocity_gradient();
   // nonlocal damage (a damage model with nonlocal yes): per atom the kernel-weighted sums

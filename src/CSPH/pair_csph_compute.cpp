@@ -47,6 +47,7 @@ void PairCSPH::pack_solid(int nall)
   const double *rho = hub->rho_eval();
   const RiemannParams *rp = hub->materials().riemann();
   const double *dmg = hub->damage_eval();    // D as the step began, on ghosts too
+  const double *yld = hub->yielding();
   const int *type = atom->type;
   for (int i = 0; i < nall; i++) {
     double *q = qs + NQS * i;
@@ -62,6 +63,7 @@ void PairCSPH::pack_solid(int nall)
     for (int k = 0; k < 6; k++) q[QS_S + k] = g > 0.0 ? se[i][k] : 0.0;
     q[QS_ZS] = std::sqrt(g * rho[i]);
     for (int k = 0; k < 9; k++) q[QS_L + k] = lv[i][k];
+    q[QS_YLD] = g > 0.0 ? yld[i] : 0.0;
     // W at the particle's spacing dp = V^(1/d), the reference of the artificial stress
     const double hh = eta > 0.0 ? hatom[i] : h[type[i]][type[i]];
     const double vol = pk[i][PVOL];

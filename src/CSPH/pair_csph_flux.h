@@ -294,7 +294,24 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
           // continuity: pairs of one material only (a pair of two materials adds nothing)
           if (one_mat) {
             gdu = G * (ui - uj);    // dn_i/dt and dn_j/dt of the pair (the same sign)
-            ndi += gdu;
+            if (SOLID && ps < 0.0 && si[QS_ZS] * sj[QS_ZS] > 0.0 && si[QS_YLD] + sj[QS_YLD] > 0.0) {
+              // two solid particles in tension, one of them yielding: the volume change at the
+              // contact velocity, 2 G (u_i - u*) and 2 G (u* - u_j), the one the energy rates
+              // below take. G (u_i - u_j) leaves out the pressure part (P_i - P_j)/(Z_i + Z_j)
+              // of u*, whose work moves the energy P* (P_i - P_j)/(Z_i + Z_j) from one particle
+              // to the other at fixed densities: in tension an anti-diffusion of pressure (the
+              // particle of the lower pressure loses energy, its tension grows by Gamma rho de,
+              // it loses more). A hot plastic Al disk that expands and cavitates: e to -7 MJ/kg
+              // and c^2 < 0 within 40 steps, its energy rate 11 times -P drho/rho^2. An elastic
+              // solid holds it (shear stiffness) and needs it: in a stretched elastic copper
+              // block it is what damps the particles' clumping (with this volume there too, the
+              // block clumps with the artificial stress, 1178x kinetic energy). In compression
+              // the part is a diffusion and the density follows the positions (shocks)
+              ndi += 2.0 * G * (ui - us);
+              gdu = 2.0 * G * (us - uj);
+            } else {
+              ndi += gdu;
+            }
           }
         } else {
           // density riemann: the neighbour's volume and the contact velocity

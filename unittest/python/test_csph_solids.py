@@ -420,20 +420,20 @@ def test_spall_pullback_strength(run, tmp_path):
     fails) the free-surface pull-back of the spall plate implies the set spall strength: the
     acoustic estimate rho0 c0 du / 2 and the elastic-plastic form rho0 du c_l c_b / (c_l + c_b)
     (Romanchenko and Stepanov, see Kanel 2010) bracket 1.5 GPa within 10 % at 50 per mm
-    (1.37 / 1.50 GPa; 1.44 / 1.57 at 100 per mm, 1.15 / 1.25 at 25: it converges,
-    bench/csph_solids/spall.py). Without it (the instantaneous failure of before) 0.41 / 0.45 GPa."""
+    (1.39 / 1.52 GPa; 1.45 / 1.58 at 100 per mm, 1.23 / 1.35 at 25: it converges,
+    bench/csph_solids/spall.py). Without it (the instantaneous failure of before) 0.44 / 0.48 GPa."""
     s_ac, s_ep = spall_strength_of_run(run(spall_plate("fix dmg all csph/damage 2 spall 1.5e9 time 1e-7"),
                                            cwd=tmp_path / "spall"))
     assert 0.9 * 1.5e9 < s_ep and s_ac < 1.1 * 1.5e9
 
 
 @pytest.mark.xfail(strict=True, reason="open (issue #11): the instantaneous threshold failure "
-                   "(spall without a fracture time) pulls back by 0.33 / 0.41 / 0.48 GPa of the "
+                   "(spall without a fracture time) pulls back by 0.38 / 0.44 / 0.48 GPa of the "
                    "1.5 GPa set at 25 / 50 / 100 per mm; bench/csph_solids/README.md")
 def test_spall_pullback_strength_instantaneous(run, tmp_path):
     """the same bracket for the failure at once (time 0, the default): a strict xfail, the
-    free-surface reflection's overshoot and the smeared one-step release keep it at 0.41 /
-    0.45 GPa at 50 per mm; a plane that merely holds 1.5 GPa (EOS cut) gives 1.45 / 1.58"""
+    free-surface reflection's overshoot and the smeared one-step release keep it at 0.44 /
+    0.48 GPa at 50 per mm; a plane that merely holds 1.5 GPa (EOS cut) gives 1.47 / 1.61"""
     s_ac, s_ep = spall_strength_of_run(run(spall_plate("fix dmg all csph/damage 2 spall 1.5e9"),
                                            cwd=tmp_path / "spall"))
     assert 0.9 * 1.5e9 < s_ep and s_ac < 1.1 * 1.5e9

@@ -253,3 +253,46 @@ pair_coeff * * $(1.6*v_dx)
 neighbor $({skin:g}*v_dx) bin
 {output}run {nsteps}
 {then}""")
+
+
+def hot_disk(strength="file csph.strength Al", fracture="density 1.1", n=20, chi=1.2, e0=1.0e6,
+             nsteps=200, every=10):
+    """a hot compressed aluminium disk (2-D cross-section of a wire, potentials/ entries Al:
+    Mie-Grueneisen, Johnson-Cook): radius 6 um, n particles per radius on a hexagonal lattice,
+    at chi rho0 and e0, at rest and free; it expands, its axis goes into tension and cavitates
+    under the pair fracture rule. Thermo: the extremes of e, the largest plastic strain, the
+    smallest density, the total energy"""
+    frac = f"fix frac all csph/fracture 1 {fracture}\n" if fracture else ""
+    return f"""units si
+dimension 2
+atom_style atomic
+boundary s s p
+atom_modify map array
+variable dx equal {6e-6 / n:.10g}
+lattice hex ${{dx}}
+region box block -18e-6 18e-6 -18e-6 18e-6 $(-0.5*v_dx) $(0.5*v_dx) units box
+create_box 1 box
+region wire cylinder z 0 0 6e-6 INF INF units box
+create_atoms 1 region wire
+mass 1 $({2700 * chi:g}*sqrt(3)/2*v_dx^2)
+fix hub all csph
+fix eos all csph/eos 1 file csph.eos Al
+fix str all csph/strength 1 {strength}
+{frac}set group all d_csph_rho {2700 * chi:g}
+set group all d_csph_e {e0:g}
+pair_style csph
+pair_coeff * * $(1.6*v_dx)
+neighbor $(0.3*v_dx) bin
+variable ee atom d_csph_e
+variable ep atom d_csph_epsp
+variable rr atom d_csph_rho
+compute emin all reduce min v_ee
+compute emax all reduce max v_ee
+compute epmax all reduce max v_ep
+compute rmin all reduce min v_rr
+compute tot all csph/totals
+thermo {every}
+thermo_style custom step time c_emin c_emax c_epmax c_rmin c_tot[7]
+thermo_modify norm no format float %.10g
+run {nsteps}
+"""
