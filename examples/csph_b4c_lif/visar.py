@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
+from csph_vd3 import figures
 from csph_vd3.cases.ceramics import rising_root
 
 HERE = Path.cwd()
@@ -101,22 +102,13 @@ def main():
           f"target's {sigma_b / 1e9:.2f} GPa at {u_b:.1f} m/s, mirror-image release) difference "
           f"{100 * (plateau / ref_plateau - 1):.2f} %")
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4))
+    fig, ax = figures.axes()
     ax.plot(t * 1e6, u, "-", lw=1.2, label="CSPH: LiF at the interface")
     ax.axhline(ref_step, ls="--", c="C1", lw=0.8, label="model HEL transmitted")
     ax.axhspan(pub[0], pub[1], color="C1", alpha=0.15, label="published HEL 15-20 GPa")
     ax.axhline(ref_plateau, ls=":", c="C2", lw=1.0, label="impedance match of the shocked target")
-    ax.set_xlabel("time (us)")
-    ax.set_ylabel("interface velocity (m/s)")
-    ax.set_title("B4C flyer -> B4C target -> LiF window (JH-2)")
-    ax.legend(fontsize=8)
-    out = HERE / "out"
-    out.mkdir(exist_ok=True)
-    fig.tight_layout()
-    fig.savefig(out / "visar.png", dpi=110)
+    figures.save(fig, ax, "time (us)", "interface velocity (m/s)",
+                 "B4C flyer -> B4C target -> LiF window (JH-2)", "visar.png", HERE)
 
 
 if __name__ == "__main__":

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from csph_vd3 import figures
 from csph_vd3.cases.solids import spall_pullback, spall_strengths
 
 HERE = Path.cwd()
@@ -38,22 +39,13 @@ def main():
           f"{100 * (ac / sigma - 1):.2f} %")
     print(f"SPALL elastic-plastic strength {ep / 1e9:.3f} GPa reference {sigma / 1e9:.3f} GPa "
           f"difference {100 * (ep / sigma - 1):.2f} %")
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4))
+    fig, ax = figures.axes()
     ax.plot(t * 1e6, u, lw=1.2, label="CSPH free surface")
     ax.axhline(plateau, ls=":", c="C1", lw=0.8, label="plateau")
     ax.axhline(plateau - 2 * sigma / (8930 * 3940), ls="--", c="C2", lw=0.8,
                label="plateau - 2 sigma_s/(rho0 c0)")
-    ax.set_xlabel("time (us)")
-    ax.set_ylabel("free-surface velocity (m/s)")
-    ax.set_title("Cu spall, sigma_s = %.2f GPa" % (sigma / 1e9))
-    ax.legend(fontsize=8)
-    out = HERE / "out"
-    out.mkdir(exist_ok=True)
-    fig.tight_layout()
-    fig.savefig(out / "spall.png", dpi=110)
+    figures.save(fig, ax, "time (us)", "free-surface velocity (m/s)",
+                 "Cu spall, sigma_s = %.2f GPa" % (sigma / 1e9), "spall.png", HERE)
 
 
 if __name__ == "__main__":
