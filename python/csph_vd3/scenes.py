@@ -49,6 +49,10 @@ SCENES = {
     "csph_spall": Scene("csph_spall", "Cu flyer at 400 m/s onto a Cu target with spall (1.5 GPa, fracture "
                         "time 100 ns): the free-surface pull-back and the spall strength it implies",
                         "SPALL", observe="pullback.py"),
+    "csph_wire": Scene("csph_wire", "Al wire explosion: a hot compressed Mie-Grueneisen/Johnson-Cook "
+                       "cylinder cavitates and fragments under the pair fracture rule rho0/1.1: "
+                       "fragments, rms radial speed vs the energy balance", "WIRE",
+                       "plot_wire.py", observe="observe.py"),
     "md_to_sph": Scene("md_to_sph", "MD-to-SPH workflow: EAM copper Hugoniot (fix nphug) and cavitation "
                        "density by MD, fitted c0 s Gamma0 and f vs published, a CSPH flyer plate "
                        "with them", "MD2SPH", "plot_md_to_sph.py", "run_md_to_sph.py"),
