@@ -55,7 +55,7 @@ def main():
         ax.set_title(f"fragments: {int(np.sum(size > 1))} of 2+ particles (colours), "
                      f"{int(np.sum(size == 1))} single (black)", fontsize=9)
         fig.tight_layout()
-        fig.savefig(out / "wire_fragments.png", dpi=110)
+        fig.savefig(out / "wire_fragments.png", dpi=80)
         print(f"wrote {out / 'wire_fragments.png'}")
 
 
