@@ -3,7 +3,8 @@
 
 Runs a small periodic two-type gas with a random velocity field (Mach ~0.25, so limiters and
 the Riemann solvers all act) for every variant: 2-D/3-D x order/solver/limiter x density
-closure x (default, h adaptive, newton off, cubic, wendland/c4, wall), 30 steps, and keeps the
+closure x (default, h adaptive, newton off, cubic, wendland/c4, wall, correction kernel at
+order 2), 30 steps, and keeps the
 thermo of compute csph/totals printed with 17 digits.  Save with the old plugins, compare with
 the new:
 
@@ -11,7 +12,7 @@ the new:
     LAMMPS_PLUGIN_PATH=new build/venv/bin/python bench/csph_performance/loop_check.py compare ref.json
 
 A restructuring that keeps the arithmetic prints "0 differ" and exits 0; otherwise it shows
-which variants moved and by how much and exits 1. `--quick` runs only QUICK (a subset of 10 that
+which variants moved and by how much and exits 1. `--quick` runs only QUICK (a subset of 12 that
 covers every solver, limiter, density closure, kernel and option once); its reference is
 committed as unittest/reference/loop_check_quick.json and unittest/python/test_csph_bit_identity.py
 compares the plugins against it.
@@ -33,9 +34,11 @@ def variants():
                                    (1, None, "exact"), (2, "minmod", "acoustic"),
                                    (2, "vanleer", "hllc"), (2, "minmod", "impedance")):
             for dens in ("continuity", "summation", "riemann"):
-                for extra in ("", "hadapt", "newtonoff", "cubic", "c4", "wall"):
+                for extra in ("", "hadapt", "newtonoff", "cubic", "c4", "wall", "kgc"):
                     if extra == "hadapt" and dens == "summation":
                         continue
+                    if extra == "kgc" and order == 1:
+                        continue    # the kernel correction needs order 2
                     yield dim, order, lim, solver, dens, extra
 
 
@@ -51,6 +54,8 @@ QUICK = [
     (3, 1, None, "hllc", "continuity", "hadapt"),
     (3, 2, "vanleer", "hllc", "summation", ""),
     (3, 2, "minmod", "acoustic", "continuity", "newtonoff"),
+    (2, 2, "vanleer", "hllc", "continuity", "kgc"),
+    (3, 2, "minmod", "impedance", "riemann", "kgc"),
 ]
 
 
@@ -75,7 +80,8 @@ def deck(dim, order, lim, solver, dens, extra):
         "set type 1 d_csph_e 2.5", "set type 2 d_csph_e 1.0",
         f"pair_style csph kernel {ker} solver {solver} order {order}"
         + (f" limiter {lim}" if lim else "") + (" h adaptive 1.3" if extra == "hadapt" else "")
-        + (f" wall xlo 0.0 wall xhi {n}.0" if extra == "wall" else ""),
+        + (f" wall xlo 0.0 wall xhi {n}.0" if extra == "wall" else "")
+        + (" correction kernel" if extra == "kgc" else ""),
         "fix refl all wall/reflect xlo EDGE xhi EDGE" if extra == "wall" else "",
         "pair_coeff 1 1 1.2", "pair_coeff 2 2 1.0", "pair_coeff 1 2 1.1",
         "neighbor 0.4 bin", "compute tot all csph/totals", "thermo_style custom step c_tot[*]",

@@ -24,6 +24,9 @@ from csph_vd3.cases import RunError, strips  # noqa: E402
 
 CASES = ["sod", "123", "blast_left", "collision"]
 METHODS = ["csph", "lammps-sph"]
+# method names of the table: extra pair_style options of a CSPH variant ("csph-kernel": the
+# default with the kernel correction of pair_style csph)
+VARIANTS = {"csph-kernel": ("csph", "correction kernel")}
 
 
 def order(rows, key):
@@ -47,7 +50,9 @@ def main():
         for meth in args.methods:
             for res in args.res:
                 try:
-                    m = strips.run(case, meth, res, rows=args.rows, lattice=args.lattice)
+                    base, opts = VARIANTS.get(meth, (meth, ""))
+                    m = strips.run(case, base, res, rows=args.rows, lattice=args.lattice,
+                                   options=opts)
                     row = {"case": case, "method": meth, "resolution": res,
                            "particles": m.particles, "steps": m.steps, "wall_s": m.wall,
                            "L1_rho": m.l1["rho"], "L1_rho_part": m.l1["rho_part"],

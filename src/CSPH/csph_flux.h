@@ -22,12 +22,19 @@ namespace CSPH {
   // the tangential traction from the shear impedances and the tangential velocity jump).
   struct FluidFlux {
     static constexpr bool SOLID = false;
+    static constexpr bool CORRECTED = false;    // the kernel correction (pair_style correction)
     template <int SOLVER>
     static inline void contact(const State &l, const State &r, const RiemannParams &a,
                                const RiemannParams &b, double &ps, double &us)
     {
       Riemann<SOLVER>::solve(l, r, a.s, b.s, a.gas, b.gas, ps, us);
     }
+  };
+
+  // the fluid policy with the kernel correction (csph_correction.h): the pair force along
+  // (B_i + B_j)/2 e, its work at the contact velocity u* e plus the mean tangential velocity
+  struct CorrectedFluidFlux : FluidFlux {
+    static constexpr bool CORRECTED = true;
   };
 
   // the solid policy: sigma* = -P* e + t*. The normal part is the fluid problem of the normal

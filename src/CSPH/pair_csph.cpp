@@ -125,6 +125,8 @@ void PairCSPH::settings(int narg, char **arg)
   hmin = HMIN_DEFAULT;
   hmax = HMAX_DEFAULT;
   art_eps = ART_EPS_DEFAULT;
+  correct_kernel = false;
+  correction_given = false;
   int iarg = 0;
   while (iarg < narg) {
     const std::string kw = arg[iarg];
@@ -194,6 +196,14 @@ void PairCSPH::settings(int narg, char **arg)
       w.coord = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       walls.push_back(w);
       iarg++;
+    } else if (kw == "correction") {
+      correction_given = true;
+      if (val == "none")
+        correct_kernel = false;
+      else if (val == "kernel")
+        correct_kernel = true;
+      else
+        error->all(FLERR, iarg + 1, "Unknown pair csph correction {} (none, kernel)", val);
     } else if (kw == "limiter") {
       if (val == "minmod")
         limiter = MINMOD;
@@ -246,6 +256,9 @@ void PairCSPH::init_style()
                "pair_style csph h fixed (the default with summation), or density continuity");
   eta = hub->summation() ? 0.0 : eta_set;
   dimension = domain->dimension;
+  // the moment matrix is summed in the gradient pass of order 2
+  if (correction_given && correct_kernel && order != 2)
+    error->all(FLERR, "Pair csph correction kernel needs order 2 (use correction none with order 1)");
   ngrad = ngrad_of(dimension == 3, reconstructs_rho(solver));
   auto kernel_constants = [&](auto k) {
     using K = decltype(k);
@@ -328,6 +341,8 @@ void PairCSPH::write_restart_settings(FILE *fp)
   fwrite(&hmin, sizeof(double), 1, fp);
   fwrite(&hmax, sizeof(double), 1, fp);
   fwrite(&art_eps, sizeof(double), 1, fp);
+  int ck = correct_kernel && order == 2 ? 1 : 0;    // the correction in force
+  fwrite(&ck, sizeof(int), 1, fp);
   int nw = walls.size();
   fwrite(&nw, sizeof(int), 1, fp);
   for (const auto &w : walls) {
@@ -349,18 +364,22 @@ void PairCSPH::read_restart_settings(FILE *fp)
   MPI_Bcast(&solver, 1, MPI_INT, 0, world);
   MPI_Bcast(&order, 1, MPI_INT, 0, world);
   MPI_Bcast(&limiter, 1, MPI_INT, 0, world);
-  int nw = 0;
+  int nw = 0, ck = 1;
   if (comm->me == 0) {
     utils::sfread(FLERR, &eta_set, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &hmin, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &hmax, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &art_eps, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &ck, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &nw, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&eta_set, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&hmin, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&hmax, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&art_eps, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&ck, 1, MPI_INT, 0, world);
+  correct_kernel = ck != 0;
+  correction_given = true;
   h_given = true;    // the rule of the run that wrote the file
   eta = eta_set;
   MPI_Bcast(&nw, 1, MPI_INT, 0, world);

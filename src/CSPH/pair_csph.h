@@ -69,6 +69,11 @@ class PairCSPH : public Pair {
 
  protected:
   int kernel, solver, order, limiter;
+  // keyword correction: kernel (true) or none; given on the pair_style line or not
+  bool correct_kernel, correction_given;
+  // the correction in force this step: kernel at order 2 in a run without strength (the
+  // velocity gradient of solids has its own B^-1)
+  bool kgc_active() const;
   double **h, **hinv, **gnorm, **wnorm;
   class FixCSPH *hub;
   CSPH::SmoothingLength hrule;    // from eta, dimension and h[t][t] (init_style), for the hub
@@ -80,7 +85,14 @@ class PairCSPH : public Pair {
   // part of grad v (3-D: xx yy zz xy xz yz, 2-D: xx yy xy; only e.grad(v).e enters the
   // reconstruction), then grad rho for the solvers whose solution depends on the densities
   // beyond the impedance (hllc, exact); acoustic and impedance take Z = rho c of the particle
-  static constexpr int ngrad_of(bool d3, bool rho) { return (d3 ? 9 : 5) + (rho ? (d3 ? 3 : 2) : 0); }
+  // then, with correction kernel (kgc), the kernel correction matrix B = (sum_j V_j (x_j - x_i)
+  // (x) grad_i W_ij)^-1 (symmetric: 3-D xx yy zz xy xz yz, 2-D xx yy xy) at offset kgc_of(d3, rho)
+  static constexpr int kgc_of(bool d3, bool rho) { return (d3 ? 9 : 5) + (rho ? (d3 ? 3 : 2) : 0); }
+  static constexpr int nkgc_of(bool d3) { return d3 ? 6 : 3; }
+  static constexpr int ngrad_of(bool d3, bool rho, bool kgc = false)
+  {
+    return kgc_of(d3, rho) + (kgc ? nkgc_of(d3) : 0);
+  }
   int ngrad;
   double *grad;
   // per-atom inputs of the pair loops in one cache line: vx vy vz rho P c volume m/rho, m
@@ -185,6 +197,7 @@ class PairCSPH : public Pair {
   using WallLoop = void (PairCSPH::*)();
   WallLoop select_wall_loop() const;
   void grow_grad();
+  template <bool D3, bool RHO, bool MAT> void finish_correction();
   // FLAGS (template bits of the passes, only the combinations that can occur are made):
   // bit 0 = energy rate (the energy equation, and the virial steps: see select_eval),
   // bit 1 = per-particle smoothing length (order 1 without stored pairs; the range scans),
@@ -200,11 +213,13 @@ class PairCSPH : public Pair {
   // bit 10 (range scan of the solids only) = the pair fracture rule: broken pairs are not in
   //         range, and pairs in range break
   enum { F_ENERGY = 1, F_HVAR = 2, F_DRIEMANN = 4, F_2D = 8, F_VIRIAL = 32, F_GRHO = 64, F_MAT = 128,
-         F_SUMM = 256, F_NDENS = 512, F_FRACT = 1024 };
+         F_SUMM = 256, F_NDENS = 512, F_FRACT = 1024, F_KGC = 2048 };
   // the pair loop; FLUX: the contact solution and what the pair exchanges (the fluid P*,
   // pair_csph_flux.h); RECON: FIRST or a limiter; KERNEL_STORED with stored pairs
   template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void eval();
   template <int RECON, int SOLVER> Loop select_eval(int flags) const;
+  // order 2 with correction kernel: the corrected fluid loops (pair_csph_flux_o2c.cpp)
+  template <int RECON, int SOLVER> Loop select_corrected_eval(int flags) const;
   // the loops with the solid contact stress (pair_csph_flux_solid.cpp)
   template <int RECON, int SOLVER> Loop select_solid_eval(int flags) const;
   template <class FLUX, int RECON, int SOLVER, int KERNEL, int... C> Loop pick_eval(int) const;

@@ -12,6 +12,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "csph_correction.h"
 #include "csph_eos.h"
 #include "csph_fracture.h"
 #include "csph_kernel.h"
@@ -130,23 +131,12 @@ void PairCSPH::finish_velocity_gradient()
   for (int i = 0; i < atom->nlocal; i++) {
     const double *q = vgrad + NVG * i;
     const double *b = q + VG_B;
-    // B^-1 (symmetric): 2-D the xy block, zz = 1
-    double inv[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    const double bxx = b[0], byy = b[1], bzz = d3 ? b[2] : 1.0, bxy = b[3];
-    const double bxz = d3 ? b[4] : 0.0, byz = d3 ? b[5] : 0.0;
-    const double cxx = byy * bzz - byz * byz, cxy = bxz * byz - bxy * bzz,
-                 cxz = bxy * byz - byy * bxz;
-    const double det = bxx * cxx + bxy * cxy + bxz * cxz;
-    const double scale = bxx + byy + bzz;
-    if (std::fabs(det) > 1e-6 * scale * scale * scale) {
-      const double id = 1.0 / det;
-      inv[0][0] = cxx * id;
-      inv[0][1] = inv[1][0] = cxy * id;
-      inv[0][2] = inv[2][0] = cxz * id;
-      inv[1][1] = (bxx * bzz - bxz * bxz) * id;
-      inv[1][2] = inv[2][1] = (bxy * bxz - bxx * byz) * id;
-      inv[2][2] = (bxx * byy - bxy * bxy) * id;
-    }
+    // B^-1 (symmetric, csph_correction.h): 2-D the xy block, zz = 1
+    const double m[6] = {b[0], b[1], d3 ? b[2] : 1.0, b[3], d3 ? b[4] : 0.0, d3 ? b[5] : 0.0};
+    double bi[6] = {1, 1, 1, 0, 0, 0};
+    invert_sym(m, bi);
+    const double inv[3][3] = {{bi[SXX], bi[SXY], bi[SXZ]}, {bi[SXY], bi[SYY], bi[SYZ]},
+                              {bi[SXZ], bi[SYZ], bi[SZZ]}};
     for (int a = 0; a < 3; a++)
       for (int c = 0; c < 3; c++) {
         double s = 0.0;
@@ -172,6 +162,11 @@ void PairCSPH::grow_grad()
    occur, then the instantiations of the order (pair_csph_flux_o1.cpp, pair_csph_flux_o2.cpp)
 ------------------------------------------------------------------------- */
 
+bool PairCSPH::kgc_active() const
+{
+  return correct_kernel && order == 2 && !hub->strength();
+}
+
 PairCSPH::Loop PairCSPH::select_loop() const
 {
   const bool dri = hub->density_riemann();
@@ -196,6 +191,15 @@ PairCSPH::Loop PairCSPH::select_loop() const
     if (recon == MINMOD) return CSPH_SS(MINMOD);
     return CSPH_SS(VANLEER);
 #undef CSPH_SS
+  }
+  if (kgc_active() && recon != FIRST) {
+#define CSPH_SC(R)                                                                 \
+  (solver == ACOUSTIC      ? select_corrected_eval<R, ACOUSTIC>(flags)             \
+       : solver == IMPEDANCE ? select_corrected_eval<R, IMPEDANCE>(flags)          \
+       : solver == HLLC      ? select_corrected_eval<R, HLLC>(flags)               \
+                             : select_corrected_eval<R, EXACT>(flags))
+    return recon == MINMOD ? CSPH_SC(MINMOD) : CSPH_SC(VANLEER);
+#undef CSPH_SC
   }
 #define CSPH_S(R)                                                                  \
   (solver == ACOUSTIC      ? select_eval<R, ACOUSTIC>(flags)                       \
@@ -264,6 +268,12 @@ void PairCSPH::compute(int eflag, int vflag)
     density_finish();
   }
 
+  // the gradient layout of this step (the correction matrix with correction kernel)
+  const int ng = ngrad_of(dimension == 3, reconstructs_rho(solver), kgc_active());
+  if (ng != ngrad) {
+    ngrad = ng;
+    nmax_grad = 0;
+  }
   grow_grad();
   if (atom->nmax > nmax_pack) {
     nmax_pack = atom->nmax;
@@ -320,12 +330,14 @@ void PairCSPH::compute(int eflag, int vflag)
   }
   if (order == 2) {
     const bool grho = reconstructs_rho(solver);
-#define CSPH_GM(F) (hub->materials().count() > 1 ? gradients<F | F_MAT>() : gradients<F>())
+#define CSPH_GC(F) (kgc_active() ? gradients<F | F_KGC>() : gradients<F>())
+#define CSPH_GM(F) (hub->materials().count() > 1 ? CSPH_GC(F | F_MAT) : CSPH_GC(F))
     if (dimension == 2)
       grho ? CSPH_GM(F_2D | F_GRHO) : CSPH_GM(F_2D);
     else
       grho ? CSPH_GM(F_GRHO) : CSPH_GM(0);
 #undef CSPH_GM
+#undef CSPH_GC
   }
 #undef CSPH_GK
 #undef CSPH_G

@@ -13,7 +13,9 @@
 // summation density) take G from collect_pairs and are made once for all kernels
 // (KERNEL_STORED) and without a variant for h adaptive; summation density excludes h adaptive
 // and density riemann; the virial variants always tally the energy rate. 4 solvers x (3
-// kernels x 24 + 6 + 2 limiters x 18) = 456 (1440 with every flag bit free).
+// kernels x 24 + 6 + 2 limiters x 18) = 456 (1440 with every flag bit free), and the
+// stored-pair loops of order 2 with the kernel correction (select_corrected_eval,
+// pair_csph_flux_o2c.cpp): 4 solvers x 2 limiters x 18 = 144.
 
 #ifndef LMP_PAIR_CSPH_FLUX_H
 #define LMP_PAIR_CSPH_FLUX_H
@@ -48,8 +50,11 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
   static_assert(PAIRS == (KERNEL == KERNEL_STORED), "stored pairs carry their kernel gradient");
   constexpr int S = PG_STRIDE;
   constexpr bool RRHO = RECON != FIRST && reconstructs_rho(SOLVER);
-  constexpr int NG = ngrad_of(D3, RRHO);
+  // the kernel correction: the corrected fluid policy at order 2 (correction kernel)
+  constexpr bool CORRECTED = FLUX::CORRECTED && RECON != FIRST && !SOLID;
+  constexpr int NG = ngrad_of(D3, RRHO, CORRECTED);
   constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
+  constexpr int GB = kgc_of(D3, RRHO);
   constexpr bool RATE = (FLAGS & F_SUMM) == 0;    // summation density: no density rate
   constexpr bool NDENS = RATE && (FLAGS & F_DRIEMANN) == 0;    // continuity: number density
   double *f0 = atom->f[0];
@@ -269,17 +274,41 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
           lgj[VG_B + c] += bj * ee[c];
         }
       }
+      // the kernel correction (correction kernel, order 2, fluids; csph_correction.h): the
+      // pair's force along (B_i + B_j)/2 e instead of e (antisymmetric as before: momentum and
+      // energy stay conserved to round-off, angular momentum not exactly), its work at the
+      // contact velocity u* e plus the pair's mean tangential velocity:
+      // e^.v* = u* (e^.e) + e^.(v_mean - u_mean e) = (u* - u_mean)(e^.e) + e^.v_mean
+      double fex = ex, fey = ey, fez = ez, fue = us;
+      if constexpr (CORRECTED) {
+        const double *bi = gi + GB, *bjm = gf + NG * j + GB;
+        const double vmx = vxi + qj[PV], vmy = vyi + qj[PV + 1];
+        if constexpr (D3) {
+          const double vmz = vzi + qj[PV + 2];
+          fex = 0.5 * ((bi[0] + bjm[0]) * ex + (bi[3] + bjm[3]) * ey + (bi[4] + bjm[4]) * ez);
+          fey = 0.5 * ((bi[3] + bjm[3]) * ex + (bi[1] + bjm[1]) * ey + (bi[5] + bjm[5]) * ez);
+          fez = 0.5 * ((bi[4] + bjm[4]) * ex + (bi[5] + bjm[5]) * ey + (bi[2] + bjm[2]) * ez);
+          fue = (us - 0.5 * (ui + uj)) * (fex * ex + fey * ey + fez * ez) +
+              0.5 * (fex * vmx + fey * vmy + fez * vmz);
+        } else {
+          fex = 0.5 * ((bi[0] + bjm[0]) * ex + (bi[2] + bjm[2]) * ey);
+          fey = 0.5 * ((bi[2] + bjm[2]) * ex + (bi[1] + bjm[1]) * ey);
+          fue = (us - 0.5 * (ui + uj)) * (fex * ex + fey * ey) + 0.5 * (fex * vmx + fey * vmy);
+        }
+      }
       // f_i = -fp e (+ gw t* for a solid): the virial of the pair with d = x_i - x_j = -r e
       if constexpr ((FLAGS & F_VIRIAL) != 0) {
         if constexpr (SOLID)
           ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, -fp * ex + gw * ts[0],
                        -fp * ey + gw * ts[1], -fp * ez + gw * ts[2], -dx, -dy, -dz);
+        else if (CORRECTED)
+          ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, -fp * fex, -fp * fey, -fp * fez, -dx, -dy, -dz);
         else
           ev_tally(i, j, nlocal, newton, 0.0, 0.0, fp * rinv, -dx, -dy, -dz);
       }
-      fxi -= fp * ex;
-      fyi -= fp * ey;
-      if (D3) fzi -= fp * ez;
+      fxi -= fp * fex;
+      fyi -= fp * fey;
+      if (D3) fzi -= fp * fez;
       // solids: the tangential force and its power t*.w* (t* is normal to e, so t*.v* = t*.w*)
       double fpt = 0.0;
       if constexpr (SOLID) {
@@ -302,13 +331,13 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
           rate_j = g2vi * rhoj * (us - uj);
         }
       }
-      const double fpu = SOLID ? fp * us - fpt : fp * us;
+      const double fpu = SOLID ? fp * us - fpt : fp * fue;
       if (FLAGS & F_ENERGY) dei -= fpu;
       if (newton || j < nlocal) {
         double *fj = f0 + 3 * j;
-        fj[0] += fp * ex;
-        fj[1] += fp * ey;
-        if (D3) fj[2] += fp * ez;
+        fj[0] += fp * fex;
+        fj[1] += fp * fey;
+        if (D3) fj[2] += fp * fez;
         if constexpr (SOLID) {
           fj[0] -= gw * ts[0];
           fj[1] -= gw * ts[1];
@@ -377,6 +406,22 @@ template <int RECON, int SOLVER> PairCSPH::Loop PairCSPH::select_eval(int flags)
                      E, E | D, E | S, E | T, E | T | D, E | T | S,
                      V | E, V | E | D, V | E | S, V | E | T, V | E | T | D, V | E | T | S>(
         flags & ~H);
+}
+
+/* ----------------------------------------------------------------------
+   order 2 with correction kernel: the stored-pair loops of select_eval with the corrected
+   fluid policy (runs without strength only)
+------------------------------------------------------------------------- */
+
+template <int RECON, int SOLVER> PairCSPH::Loop PairCSPH::select_corrected_eval(int flags) const
+{
+  using CSPH::CorrectedFluidFlux;
+  constexpr int E = F_ENERGY, D = F_DRIEMANN, T = F_2D, V = F_VIRIAL, S = F_SUMM, H = F_HVAR;
+  return pick_eval<CorrectedFluidFlux, RECON, SOLVER, KERNEL_STORED,
+                   0, D, S, T, T | D, T | S,
+                   E, E | D, E | S, E | T, E | T | D, E | T | S,
+                   V | E, V | E | D, V | E | S, V | E | T, V | E | T | D, V | E | T | S>(
+      flags & ~H);
 }
 
 }    // namespace LAMMPS_NS

@@ -9,6 +9,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "csph_correction.h"
 #include "fix_csph.h"
 #include "force.h"
 #include "neigh_list.h"
@@ -30,13 +31,15 @@ template <int FLAGS> void PairCSPH::gradients()
 {
   constexpr bool D3 = (FLAGS & F_2D) == 0;
   constexpr bool RHO = (FLAGS & F_GRHO) != 0;
-  constexpr int NG = ngrad_of(D3, RHO);
-  constexpr int S = PG_STRIDE;
   constexpr bool MAT = (FLAGS & F_MAT) != 0;
+  constexpr bool KGC = (FLAGS & F_KGC) != 0;    // correction kernel: the moment matrix too
+  constexpr int NG = ngrad_of(D3, RHO, KGC);
+  constexpr int S = PG_STRIDE;
   const int *type = atom->type;
   const int *mat = hub->materials().index();
   // offsets: grad P, symmetric grad v, grad rho
   constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
+  constexpr int GB = kgc_of(D3, RHO), NB = nkgc_of(D3);
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton = force->newton_pair;
@@ -57,15 +60,35 @@ template <int FLAGS> void PairCSPH::gradients()
     const int mati = MAT ? mat[type[i]] : 0;
     for (int k = 0; k < n; k++) {
       const int j = jl[k];
-      if constexpr (MAT)
-        if (mat[type[j]] != mati) continue;
       // G e = grad_i W_ij, e = (x_j - x_i)/r
       const double *g = pg + S * k;
       const double gr = g[PG_G] * g[PG_RINV];
-      const double gx = gr * (x0[3 * j] - xi), gy = gr * (x0[3 * j + 1] - yi);
-      const double gz = D3 ? gr * (x0[3 * j + 2] - zi) : 0.0;
+      const double rx = x0[3 * j] - xi, ry = x0[3 * j + 1] - yi;
+      const double rz = D3 ? x0[3 * j + 2] - zi : 0.0;
+      const double gx = gr * rx, gy = gr * ry, gz = gr * rz;
       const double *qj = q0 + NPACK * j;
       const double volj = qj[PVOL];
+      if constexpr (KGC) {
+        // the moment matrix of every neighbour (the pair force sees them all): (x_j - x_i) G e,
+        // the same for j (both factors change sign)
+        double mm[6];
+        mm[0] = rx * gx;
+        mm[1] = ry * gy;
+        if constexpr (D3) {
+          mm[2] = rz * gz;
+          mm[3] = rx * gy;
+          mm[4] = rx * gz;
+          mm[5] = ry * gz;
+        } else {
+          mm[2] = rx * gy;
+        }
+        double *mj = gf + NG * j + GB;
+        for (int a = 0; a < NB; a++) gi[GB + a] += volj * mm[a];
+        if (newton || j < nlocal)
+          for (int a = 0; a < NB; a++) mj[a] += voli * mm[a];
+      }
+      if constexpr (MAT)
+        if (mat[type[j]] != mati) continue;
       const double dp = qj[PP] - pi;
       const double dvx = qj[PV] - vxi, dvy = qj[PV + 1] - vyi;
       // the x, y components in the two lanes of a register (v2d, as in eval), z alone; every
@@ -102,15 +125,76 @@ template <int FLAGS> void PairCSPH::gradients()
   }
   comm_mode = COMM_GRAD;
   if (newton) comm->reverse_comm(this, NG);
+  if constexpr (KGC) finish_correction<D3, RHO, MAT>();
   comm->forward_comm(this, NG);
 }
 
-// 2-D or 3-D, grad rho or not (solver), one or more materials
+/* ----------------------------------------------------------------------
+   the kernel correction of every local atom (csph_correction.h): its moment matrix M, summed
+   with the gradients, becomes B, and with one material
+   the gradients are multiplied by B. With several materials the slopes stay the sums of the
+   own material's neighbours (a one-sided neighbourhood at an interface, whose moment matrix is
+   not M), while the contact force still takes B from all neighbours
+------------------------------------------------------------------------- */
+
+template <bool D3, bool RHO, bool MAT> void PairCSPH::finish_correction()
+{
+  constexpr int NG = ngrad_of(D3, RHO, true), GB = kgc_of(D3, RHO), ND = D3 ? 3 : 2;
+  constexpr int GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *g = grad + NG * i;
+    double *bc = g + GB;
+    // M and B as six components (2-D: zz = 1)
+    const double m[6] = {bc[0], bc[1], D3 ? bc[2] : 1.0, D3 ? bc[3] : bc[2], D3 ? bc[4] : 0.0,
+                         D3 ? bc[5] : 0.0};
+    double b[6];
+    const double phi = kernel_correction(m, ND, b);
+    if (phi == 0.0) {
+      for (int a = 0; a < 6; a++) b[a] = a < 3 ? 1.0 : 0.0;
+    }
+    if (D3) {
+      for (int a = 0; a < 6; a++) bc[a] = b[a];
+    } else {
+      bc[0] = b[SXX];
+      bc[1] = b[SYY];
+      bc[2] = b[SXY];
+    }
+    if (phi == 0.0 || MAT) continue;
+    double t[3];
+    sym_times(b, g, ND, t);
+    for (int a = 0; a < ND; a++) g[a] = t[a];
+    if (RHO) {
+      sym_times(b, g + GR, ND, t);
+      for (int a = 0; a < ND; a++) g[GR + a] = t[a];
+    }
+    double *gv = g + GV;
+    double sv[6] = {gv[0], gv[1], D3 ? gv[2] : 0.0, D3 ? gv[3] : gv[2], D3 ? gv[4] : 0.0,
+                    D3 ? gv[5] : 0.0};
+    correct_sym_tensor(b, sv);
+    if (D3) {
+      for (int a = 0; a < 6; a++) gv[a] = sv[a];
+    } else {
+      gv[0] = sv[SXX];
+      gv[1] = sv[SYY];
+      gv[2] = sv[SXY];
+    }
+  }
+}
+
+// 2-D or 3-D, grad rho or not (solver), one or more materials, correction kernel or none
 template void PairCSPH::gradients<0>();
+template void PairCSPH::gradients<PairCSPH::F_KGC>();
 template void PairCSPH::gradients<PairCSPH::F_MAT>();
+template void PairCSPH::gradients<PairCSPH::F_MAT | PairCSPH::F_KGC>();
 template void PairCSPH::gradients<PairCSPH::F_GRHO>();
+template void PairCSPH::gradients<PairCSPH::F_GRHO | PairCSPH::F_KGC>();
 template void PairCSPH::gradients<PairCSPH::F_GRHO | PairCSPH::F_MAT>();
+template void PairCSPH::gradients<PairCSPH::F_GRHO | PairCSPH::F_MAT | PairCSPH::F_KGC>();
 template void PairCSPH::gradients<PairCSPH::F_2D>();
+template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_KGC>();
 template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_MAT>();
+template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_MAT | PairCSPH::F_KGC>();
 template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_GRHO>();
+template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_GRHO | PairCSPH::F_KGC>();
 template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_GRHO | PairCSPH::F_MAT>();
+template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_GRHO | PairCSPH::F_MAT | PairCSPH::F_KGC>();

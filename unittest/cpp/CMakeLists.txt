@@ -24,7 +24,7 @@ set(CSPH_UNIT_SOURCES "${SRC}/CSPH/csph_eos.cpp" ${CSPH_EOS_MODELS}      # make_
 set(CSPH_UNIT_INCLUDES "${SRC}/CSPH")                                # csph_riemann.h, csph_kernel.h
 set(VD3_UNIT_SOURCES "${SRC}/VD3/vd3_cells.cpp" "${SRC}/VD3/vd3_grid.cpp")
 set(VD3_UNIT_INCLUDES "${SRC}/VD3")
-set(UNIT_TESTS test_riemann.cpp test_kernel.cpp test_eos.cpp test_elastoplastic.cpp test_vd3_cells.cpp test_vd3_grid.cpp)
+set(UNIT_TESTS test_riemann.cpp test_kernel.cpp test_eos.cpp test_elastoplastic.cpp test_correction.cpp test_vd3_cells.cpp test_vd3_grid.cpp)
 
 # the EOS parser uses LAMMPS's utils (utils::is_double): headers of the pinned source and
 # liblammps of its build, as the plugins (top CMakeLists.txt); the rest needs no LAMMPS

@@ -12,6 +12,7 @@ from csph_decks import SMOOTH_STATE
 
 N = 20
 TOL = 1e-13
+BOX_L = 1.2    # the periodic box of BOX: 12 spacings of 0.1 in x and y
 
 BOX = """
 units lj
@@ -65,6 +66,7 @@ CASES = [
     ("", "solver hllc order 2 limiter minmod"),
     ("density summation", "solver hllc order 1"),
     ("density summation adaptive no", "solver acoustic order 2 limiter vanleer"),
+    ("", "solver hllc order 2 limiter vanleer correction kernel"),
 ]
 
 
@@ -78,7 +80,15 @@ def load(path):
 
 
 def rel(a, b):
-    return max(float(np.max(np.abs(a[k] - b[k])) / np.max(np.abs(a[k]))) for k in a)
+    """largest relative difference of the quantities; positions modulo the periodic box (a
+    particle at round-off distance from a periodic face may be wrapped in one run only)"""
+    out = 0.0
+    for k in a:
+        d = a[k] - b[k]
+        if k == "x":
+            d[:, :2] -= BOX_L * np.round(d[:, :2] / BOX_L)
+        out = max(out, float(np.max(np.abs(d)) / np.max(np.abs(a[k]))))
+    return out
 
 
 def rows(res):

@@ -143,7 +143,12 @@ run {steps}
 """
 
 
-@pytest.mark.parametrize("pair", ["solver acoustic order 1", "solver impedance order 2 limiter vanleer"])
+@pytest.mark.parametrize("pair", [
+    "solver acoustic order 1", "solver impedance order 2 limiter vanleer",
+    pytest.param("solver hllc order 2 limiter vanleer correction kernel", marks=pytest.mark.xfail(
+        strict=True, reason="the kernel correction lets round-off grow on a lattice at rest under "
+        "pressure: max speed 2e-11 / 2e-8 / 2e-5 / 2e-2 / 0.34 m/s at steps 2000-10000 (e-fold "
+        "~300 steps); without it 2e-12 throughout (hllc) or 8e-7 at step 10000 (impedance)"))])
 def test_tin_at_rest_stays_at_rest(run, tmp_path, pair):
     """Compressed (P = 2.6 GPa) Mie-Grueneisen tin on a periodic lattice, 10^4 adaptive steps:
     spurious speed <= 1e-6 c0."""

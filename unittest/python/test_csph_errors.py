@@ -48,10 +48,16 @@ def test_good_input_runs(run):
     ("csph smoothing 2", "Unknown pair_style csph keyword smoothing"),
     ("csph wall xmid 0.0", "wall face must be xlo, xhi, ylo, yhi, zlo or zhi, not xmid"),
     ("csph h sometimes", "Unknown pair csph h option sometimes"),
+    ("csph correction shepard", "Unknown pair csph correction shepard (none, kernel)"),
 ])
 def test_bad_pair_keyword(run, style, needle):
     out = fails(run, inp(pair=f"pair_style {style}\npair_coeff * * 0.15\n"), needle)
     assert "Last input line: pair_style" in out
+
+
+def test_correction_kernel_needs_order_2(run):
+    fails(run, inp(pair="pair_style csph order 1 correction kernel\npair_coeff * * 0.15\n"),
+          "Pair csph correction kernel needs order 2")
 
 
 @pytest.mark.parametrize("h", ["0.0", "-0.1"])

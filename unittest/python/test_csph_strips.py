@@ -41,3 +41,46 @@ def test_sod_below_lammps_sph_at_200(tmp_path):
     ours = strips.run("sod", "csph", 200, cwd=tmp_path / "csph")
     theirs = strips.run("sod", "lammps-sph", 200, cwd=tmp_path / "lammps")
     assert ours.l1["rho_part"] <= theirs.l1["rho_part"], (ours.l1, theirs.l1)
+
+
+# The kernel correction (pair_style csph correction kernel, opt-in): the same strips with the
+# corrected pair force and slopes. Measured with the plugin of this commit: Sod L1(rho)
+# particle-weighted 0.0134 / 0.0080 / 0.0053 at 100 / 200 / 400 per unit (the default above
+# 0.0170 / 0.0124 / 0.0096), left blast wave 0.361 / 0.190 / 0.117 (0.401 / 0.226 / 0.168).
+KGC = "correction kernel"
+
+
+def _star_states(m):
+    """mean P and u of the left (0.58-0.64) and right (0.72-0.78) star states of Sod at t = 0.2"""
+    x, p, u = m.profile["x"], m.profile["p"], m.profile["u"]
+    out = []
+    for a, b in ((0.58, 0.64), (0.72, 0.78)):
+        w = (x >= a) & (x < b)
+        out.append((float(p[w].mean()), float(u[w].mean())))
+    return out
+
+
+def test_sod_contact_holds_one_pressure_with_the_correction(tmp_path):
+    """The two sides of the contact sample the kernel differently (the lattice stretched 2.35-fold
+    along x on the left, compressed 2.1-fold on the right): without the kernel correction the
+    contact keeps a pressure jump of 9 % and a velocity 1.8 % low at every resolution (the error
+    floor of the strips), with it the star states agree with the exact 0.3031 / 0.9275.  And the
+    corrected strip is below LAMMPS SPH on the same particles in both L1 definitions."""
+    run = strips.run("sod", "csph", 200, options=KGC, cwd=tmp_path / "kernel")
+    (pl, ul), (pr, ur) = _star_states(run)
+    assert abs(pl / pr - 1.0) < 0.04, (pl, pr)
+    assert abs(pr / 0.30313 - 1.0) < 0.01 and abs(ur / 0.92745 - 1.0) < 0.003, (pr, ur)
+    (ql, _), (qr, vr) = _star_states(strips.run("sod", "csph", 200, cwd=tmp_path / "none"))
+    assert ql / qr - 1.0 > 0.07 and vr / 0.92745 - 1.0 < -0.01, (ql, qr, vr)
+    assert run.l1["rho_part"] < 0.0092, run.l1
+    theirs = strips.run("sod", "lammps-sph", 200, cwd=tmp_path / "lammps")
+    assert run.l1["rho_part"] < theirs.l1["rho_part"] and run.l1["rho"] < theirs.l1["rho"], (
+        run.l1, theirs.l1)
+
+
+def test_blast_left_converges_faster_with_the_correction(tmp_path):
+    coarse = strips.run("blast_left", "csph", 100, options=KGC, cwd=tmp_path / "100")
+    fine = strips.run("blast_left", "csph", 200, options=KGC, cwd=tmp_path / "200")
+    assert fine.extra["rho_max"] > 5.7, fine.extra
+    assert fine.l1["rho_part"] < 0.22 and coarse.l1["rho_part"] < 0.42, (coarse.l1, fine.l1)
+    assert fine.l1["rho_part"] < coarse.l1["rho_part"] / 2 ** 0.8, (coarse.l1, fine.l1)
