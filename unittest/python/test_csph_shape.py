@@ -29,12 +29,15 @@ def test_eval_instantiations_bounded():
              if re.search(r"PairCSPH::eval<", ln)}
     # fluid: 4 solvers x (order 1 range scan: 3 kernels x 24 flag sets + order 1 summation: 6
     # + order 2: 2 limiters x 18) = 456; solids (SolidFlux, stored pairs at every order):
-    # 3 solvers x 3 reconstructions x 8 flag sets = 72
-    fluid = {e for e in evals if "FluidFlux" in e}
+    # 3 solvers x 3 reconstructions x 8 flag sets = 72; the kernel correction (CorrectedFluidFlux,
+    # order 2 only): 4 solvers x 2 limiters x 18 = 144
+    corrected = {e for e in evals if "CorrectedFluidFlux" in e}
+    fluid = {e for e in evals if "FluidFlux" in e} - corrected
     solid = {e for e in evals if "SolidFlux" in e}
     assert 0 < len(fluid) <= 456, len(fluid)
     assert 0 < len(solid) <= 72, len(solid)
-    assert len(evals) == len(fluid) + len(solid)
+    assert 0 < len(corrected) <= 144, len(corrected)
+    assert len(evals) == len(fluid) + len(solid) + len(corrected)
 
 
 def tait_deck(n, extra_pair="", boundary="p p p", steps=20):
