@@ -269,3 +269,58 @@ def test_csph_mirror_wall_particle_beyond_plane(run):
     assert all(abs(r["v_r1"] - 8930.0) < 1e-6 for r in rows)    # density left to neighbours
     assert rows[-1]["v_v1"] > 1.0                       # on its way back to the fluid side
     assert min(r["v_x1"] for r in rows) > -0.5 * 4e-5    # stopped within 0.3 dx more
+
+
+def _reflection(run, tmp_path, nprocs, newton, adaptive):
+    """Gas (1, -1, 1) onto a mirror wall at x = 0 with a free end at x = 1, to t = 1 (the shock
+    reflected from the wall, the free end expanding into vacuum); the final state ordered by the
+    initial positions (create_atoms numbers atoms differently on different rank counts)."""
+    folder = tmp_path / f"np{nprocs}_{newton}_{adaptive}"
+    folder.mkdir()
+    text = WALL_GAS.format(wall="fix w all wall/reflect xlo EDGE" +
+                           ("" if adaptive else "\ntimestep 0.002")).replace(
+        "pair_style csph solver hllc order 1 h adaptive 1.6", "pair_style csph wall xlo 0.0").replace(
+        "boundary f p p", "boundary fs p p").replace(
+        "fix hub all csph", "fix hub all csph" + ("" if adaptive else " adaptive no")).replace(
+        "fix eos all csph/eos 1 ideal/gas 1.4", "fix eos all csph/eos 1 ideal/gas 1.4\n"
+        "velocity all set -1.0 0 0 units box\n"
+        "write_dump all custom start.txt id x y modify sort id format float %.17g").replace(
+        "variable dx equal 0.02", "variable dx equal 0.01").replace(
+        "run 100000", "run 100000\nrun 0 post no\nwrite_dump all custom end.txt id x vx d_csph_p "
+        "d_csph_rho modify sort id format float %.17g")
+    res = run(f"newton {newton}\n" + text, nprocs=nprocs, cwd=folder)
+    assert res.ok, res.stdout[-2000:]
+    s = np.loadtxt(folder / "start.txt", skiprows=9)
+    e = np.loadtxt(folder / "end.txt", skiprows=9)
+    return e[np.lexsort((np.round(s[:, 2], 9), np.round(s[:, 1], 9)))]
+
+
+def test_csph_mirror_wall_rank_dependence_is_round_off(run, tmp_path):
+    """A shocked flow with a wall on 1 and 4 ranks differs by ~1e-3 after the reflection: is that
+    a defect of the walls or of the decomposition, or round-off growth?  Measured (default pair
+    style, dx = 0.01, t = 1): the particles expanding into vacuum at the free end amplify
+    round-off to O(10 %) by t = 0.6 (they start from 1e-5 at t = 0.4), and do so just as much
+    between newton on and off on ONE rank. With a fixed step the shocked gas at the wall (x < 0.5)
+    then agrees to 3e-14 on every rank count and newton setting. With the adaptive step the
+    global dt follows the relative speeds of those free-end particles, so the wall region is
+    integrated with another step sequence and differs by its time-discretisation error (P:
+    2.4e-3 newton off, 8.7e-4 on 4 ranks, 3.9e-4 on 2): round-off growth, not a defect."""
+    for adaptive in (False, True):
+        ref = _reflection(run, tmp_path, 1, "on", adaptive)
+        wall = ref[:, 1] < 0.5
+        front = ref[:, 1] > 0.8 * ref[:, 1].max()
+        diff = {}
+        for nprocs, newton in ((1, "off"), (4, "on")):
+            other = _reflection(run, tmp_path, nprocs, newton, adaptive)
+            d = np.abs(other[:, 1:] - ref[:, 1:]) / np.abs(ref[:, 1:]).max(axis=0)
+            diff[(nprocs, newton)] = (d[wall].max(), d[front].max())
+        print(f"adaptive {adaptive}: (wall, free end) relative differences {diff}")
+        # the free end amplifies round-off, on one rank (newton off) as on four
+        for _, free in diff.values():
+            assert free > 1e-6
+        if not adaptive:
+            for near_wall, _ in diff.values():
+                assert near_wall < 1e-12
+        else:
+            ranks, newton_off = diff[(4, "on")][0], diff[(1, "off")][0]
+            assert ranks < 10.0 * newton_off + 1e-12, diff
