@@ -85,6 +85,34 @@ namespace CSPH {
     return phi;
   }
 
+  // a symmetric matrix of the compact per-atom layout (3-D: xx yy zz xy xz yz; 2-D: xx yy xy)
+  // as six components; zz2 stands for zz in 2-D (1 for a moment matrix, 0 for a velocity
+  // gradient), xz = yz = 0
+  inline void sym_unpack(const double *c, int nd, double zz2, double *s)
+  {
+    if (nd == 3) {
+      for (int a = 0; a < 6; a++) s[a] = c[a];
+    } else {
+      s[SXX] = c[0];
+      s[SYY] = c[1];
+      s[SZZ] = zz2;
+      s[SXY] = c[2];
+      s[SXZ] = s[SYZ] = 0.0;
+    }
+  }
+
+  // the inverse of sym_unpack (2-D: xx yy xy)
+  inline void sym_pack(const double *s, int nd, double *c)
+  {
+    if (nd == 3) {
+      for (int a = 0; a < 6; a++) c[a] = s[a];
+    } else {
+      c[0] = s[SXX];
+      c[1] = s[SYY];
+      c[2] = s[SXY];
+    }
+  }
+
   // o = b v (b symmetric), the first nd components
   inline void sym_times(const double *b, const double *v, int nd, double *o)
   {

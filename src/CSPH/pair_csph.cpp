@@ -259,7 +259,6 @@ void PairCSPH::init_style()
   // the moment matrix is summed in the gradient pass of order 2
   if (correction_given && correct_kernel && order != 2)
     error->all(FLERR, "Pair csph correction kernel needs order 2 (use correction none with order 1)");
-  ngrad = ngrad_of(dimension == 3, reconstructs_rho(solver));
   auto kernel_constants = [&](auto k) {
     using K = decltype(k);
     knorm = K::norm(dimension);

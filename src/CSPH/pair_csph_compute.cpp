@@ -270,7 +270,9 @@ void PairCSPH::compute(int eflag, int vflag)
     density_finish();
   }
 
-  // the gradient layout of this step (the correction matrix with correction kernel)
+  // the gradient layout (with correction kernel the moment matrix too), set here alone: whether
+  // the run has strength is known once fix csph's init has built the material table, after
+  // the pair style's init_style
   const int ng = ngrad_of(dimension == 3, reconstructs_rho(solver), kgc_active());
   if (ng != ngrad) {
     ngrad = ng;

@@ -131,8 +131,7 @@ template <int FLAGS> void PairCSPH::gradients()
 
 /* ----------------------------------------------------------------------
    the kernel correction of every local atom (csph_correction.h): its moment matrix M, summed
-   with the gradients, becomes B, and with one material
-   the gradients are multiplied by B. With several materials the slopes stay the sums of the
+   with the gradients, becomes B, and with one material the gradients are multiplied by B. With several materials the slopes stay the sums of the
    own material's neighbours (a one-sided neighbourhood at an interface, whose moment matrix is
    not M), while the contact force still takes B from all neighbours
 ------------------------------------------------------------------------- */
@@ -144,21 +143,11 @@ template <bool D3, bool RHO, bool MAT> void PairCSPH::finish_correction()
   for (int i = 0; i < atom->nlocal; i++) {
     double *g = grad + NG * i;
     double *bc = g + GB;
-    // M and B as six components (2-D: zz = 1)
-    const double m[6] = {bc[0], bc[1], D3 ? bc[2] : 1.0, D3 ? bc[3] : bc[2], D3 ? bc[4] : 0.0,
-                         D3 ? bc[5] : 0.0};
-    double b[6];
+    // M in, B out (the identity where the correction is blended off)
+    double m[6], b[6];
+    sym_unpack(bc, ND, 1.0, m);
     const double phi = kernel_correction(m, ND, b);
-    if (phi == 0.0) {
-      for (int a = 0; a < 6; a++) b[a] = a < 3 ? 1.0 : 0.0;
-    }
-    if (D3) {
-      for (int a = 0; a < 6; a++) bc[a] = b[a];
-    } else {
-      bc[0] = b[SXX];
-      bc[1] = b[SYY];
-      bc[2] = b[SXY];
-    }
+    sym_pack(b, ND, bc);
     if (phi == 0.0 || MAT) continue;
     double t[3];
     sym_times(b, g, ND, t);
@@ -167,17 +156,10 @@ template <bool D3, bool RHO, bool MAT> void PairCSPH::finish_correction()
       sym_times(b, g + GR, ND, t);
       for (int a = 0; a < ND; a++) g[GR + a] = t[a];
     }
-    double *gv = g + GV;
-    double sv[6] = {gv[0], gv[1], D3 ? gv[2] : 0.0, D3 ? gv[3] : gv[2], D3 ? gv[4] : 0.0,
-                    D3 ? gv[5] : 0.0};
+    double sv[6];
+    sym_unpack(g + GV, ND, 0.0, sv);
     correct_sym_tensor(b, sv);
-    if (D3) {
-      for (int a = 0; a < 6; a++) gv[a] = sv[a];
-    } else {
-      gv[0] = sv[SXX];
-      gv[1] = sv[SYY];
-      gv[2] = sv[SXY];
-    }
+    sym_pack(sv, ND, g + GV);
   }
 }
 

@@ -173,3 +173,23 @@ TEST(KernelCorrection, SymmetricVelocityGradient)
   const double want[6] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
   for (int a = 0; a < 6; a++) EXPECT_DOUBLE_EQ(s[a], want[a]);
 }
+
+TEST(KernelCorrection, CompactLayoutRoundTrip)
+{
+  // the per-atom layout: 3-D six components, 2-D xx yy xy with zz standing in
+  const double c3[6] = {1.1, 1.2, 1.3, 0.1, 0.2, 0.3}, c2[3] = {1.1, 1.2, 0.1};
+  double s[6], back[6];
+  sym_unpack(c3, 3, 7.0, s);
+  for (int a = 0; a < 6; a++) EXPECT_EQ(s[a], c3[a]);
+  sym_pack(s, 3, back);
+  for (int a = 0; a < 6; a++) EXPECT_EQ(back[a], c3[a]);
+  sym_unpack(c2, 2, 1.0, s);
+  EXPECT_EQ(s[SXX], 1.1);
+  EXPECT_EQ(s[SYY], 1.2);
+  EXPECT_EQ(s[SZZ], 1.0);
+  EXPECT_EQ(s[SXY], 0.1);
+  EXPECT_EQ(s[SXZ], 0.0);
+  EXPECT_EQ(s[SYZ], 0.0);
+  sym_pack(s, 2, back);
+  for (int a = 0; a < 3; a++) EXPECT_EQ(back[a], c2[a]);
+}
