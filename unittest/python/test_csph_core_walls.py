@@ -324,3 +324,80 @@ def test_csph_mirror_wall_rank_dependence_is_round_off(run, tmp_path):
         else:
             ranks, newton_off = diff[(4, "on")][0], diff[(1, "off")][0]
             assert ranks < 10.0 * newton_off + 1e-12, diff
+
+
+
+MIRROR_AXES = """
+units lj
+dimension {dim}
+atom_style atomic
+boundary {boundary}
+variable dx equal 0.025
+lattice {lattice} $(1.0/v_dx^{dim}) origin 0.5 0.5 {oz}
+region box block {box} units box
+create_box 1 box
+create_atoms 1 box
+mass 1 $(v_dx^{dim})
+fix hub all csph
+set type 1 d_csph_rho 1.0
+set type 1 d_csph_e 2.5
+fix eos all csph/eos 1 ideal/gas 1.4
+variable u atom 2.0*({a}>0.5)-1.0
+velocity all set {vel} units box
+pair_style csph wall {a}lo 0.0 wall {a}hi 1.0
+pair_coeff * * $(1.6*v_dx)
+neighbor $(0.3*v_dx) bin
+fix w all wall/reflect {a}lo EDGE {a}hi EDGE
+write_dump all custom start.txt id x y z modify sort id format float %.17g
+thermo_style custom step time dt
+thermo_modify format float %.17g
+run 40
+write_dump all custom end.txt id x y z vx vy vz d_csph_rho d_csph_e d_csph_p modify sort id format float %.17g
+"""
+
+
+def _mirror_run(run, path, dim, axis):
+    """gas (rho, e) = (1, 2.5) in [0, 1] along axis, its halves moving apart at u = -1 below 0.5
+    and +1 above, onto the walls {axis}lo 0 and {axis}hi 1 (two reflected shocks); the other
+    axes periodic, a few spacings wide (2-D: a slab around z = 0)"""
+    width = "$(6*v_dx)" if dim == 2 else "$(3*v_dx)"
+    box = ["0 1.0" if k == axis else f"0 {width}" for k in "xyz"]
+    vel = ["v_u" if k == axis else "0" for k in "xyz"]
+    if dim == 2:
+        box[2], vel[2] = "-0.5 0.5", "NULL"
+    boundary = " ".join("f" if k == axis else "p" for k in "xyz")
+    text = MIRROR_AXES.format(dim=dim, boundary=boundary, lattice="sq" if dim == 2 else "sc",
+                              box=" ".join(box), vel=" ".join(vel), a=axis,
+                              oz="0.0" if dim == 2 else "0.5")
+    res = run(text, cwd=path)
+    assert res.ok, res.stdout[-2000:]
+    return res, np.loadtxt(path / "start.txt", skiprows=9), np.loadtxt(path / "end.txt", skiprows=9)
+
+
+
+@pytest.mark.parametrize("dim, axis", [(2, "y"), (3, "z")])
+def test_csph_mirror_walls_on_every_axis(run, tmp_path, dim, axis):
+    """wall ylo/yhi (2-D) and zlo/zhi (3-D) reflect a gas exactly as wall xlo/xhi does the same gas
+    turned onto x: the two runs, matched atom by atom through their initial positions with the
+    axes swapped, have the same positions, velocities, density, energy and pressure to round-off
+    (the pair sums run in another order), and the same time steps; and the walls did reflect
+    (the gas at the walls is at rest at a pressure well above the initial 1)"""
+    ref, s0, e0 = _mirror_run(run, tmp_path / "x", dim, "x")
+    rot, s1, e1 = _mirror_run(run, tmp_path / axis, dim, axis)
+    k = "xyz".index(axis)
+    swap = [0, 1, 2]
+    swap[0], swap[k] = k, 0                     # column of rot that holds ref's column c
+    key = lambda pos: [tuple(np.round(p / 0.0125).astype(int)) for p in pos]
+    rows = {p: i for i, p in enumerate(key(s1[:, 1:4][:, swap]))}
+    order = [rows[p] for p in key(s0[:, 1:4])]
+    assert len(set(order)) == len(order) == len(e0)
+    e1 = e1[order]
+    assert np.array_equal(e1[:, 0], s1[order, 0])     # (rows of end and start: the same atoms)
+    assert [r["Dt"] for r in rot.thermo[-1]] == pytest.approx([r["Dt"] for r in ref.thermo[-1]],
+                                                               rel=1e-12)
+    np.testing.assert_allclose(e1[:, 1:4][:, swap], e0[:, 1:4], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(e1[:, 4:7][:, swap], e0[:, 4:7], rtol=0, atol=1e-11)
+    np.testing.assert_allclose(e1[:, 7:10], e0[:, 7:10], rtol=1e-11)
+    x = e0[:, 1]
+    at_walls = (x < 0.03) | (x > 0.97)
+    assert np.abs(e0[at_walls, 4]).max() < 0.2 and e0[at_walls, 9].min() > 2.0
