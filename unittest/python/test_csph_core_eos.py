@@ -216,3 +216,55 @@ def test_order2_slopes_per_material(run):
     first, last = rows[2][0], rows[2][-1]
     assert np.allclose(last[keep], first[keep], rtol=1e-12, atol=1e-14), (first, last)
     assert np.allclose(rows[3], rows[2], rtol=1e-10, atol=1e-14)
+
+
+def pair_probe(run, tmp_path, models, rho, e, u):
+    """One pair of particles per EOS model (type k: models[k-1]), far apart from the others,
+    colliding head-on at +-u, solver impedance order 1: for a symmetric collision u* = 0 and
+    P* = P + rho (c + s u) u, and the pair force is 2 G V_i V_j P* along the axis, the same G and
+    V for every pair. Returns per pair (P, c, |fx| of its left particle)."""
+    n = len(models)
+    text = f"""
+units lj
+atom_style atomic
+boundary f f f
+region box block 0 {n} 0 1 0 1 units box
+create_box {n} box
+mass * 1.0e-3
+fix hub all csph adaptive no
+pair_style csph solver impedance order 1 h fixed
+pair_coeff * * 0.1
+"""
+    for k, model in enumerate(models, start=1):
+        text += (f"fix eos{k} all csph/eos {k} {model}\n"
+                 f"create_atoms {k} single {k - 0.55} 0.5 0.5 units box\n"
+                 f"create_atoms {k} single {k - 0.45} 0.5 0.5 units box\n")
+    text += f"""set group all d_csph_rho {rho!r}
+set group all d_csph_e {e!r}
+variable u atom {u!r}*(1-2*(x-floor(x)>0.5))
+velocity all set v_u 0 0 units box
+run 0
+write_dump all custom pairs.txt id d_csph_p d_csph_c fx modify sort id format float %.17g
+"""
+    res = run(text, cwd=tmp_path)
+    assert res.ok, res.stdout[-2000:]
+    d = np.loadtxt(tmp_path / "pairs.txt", skiprows=9)
+    assert np.allclose(d[0::2, 3], -d[1::2, 3], rtol=1e-14, atol=0)     # equal and opposite
+    return d[0::2, 1], d[0::2, 2], np.abs(d[0::2, 3])
+
+
+def test_stiffened_gas_and_tait_keywords(run, tmp_path):
+    """s (the Us-up slope of the impedance solver) raises the contact pressure of a collision by
+    rho s u^2; p0 (Tait) shifts the pressure; explicit Tait arguments give the closed form."""
+    rho, e, u, s, p0 = 1.05, 1.0, 0.5, 1.5, 0.3
+    P, c, f = pair_probe(run, tmp_path, [
+        "stiffened/gas 4.4 0.6", "stiffened/gas 4.4 0.6 s 1.5",
+        "tait 1.0 2.0 7.0", "tait 1.0 2.0 7.0 s 1.5", "tait 1.0 2.0 7.0 p0 0.3",
+        "tait 1.0 2.0 7.0 s 1.5 p0 0.3"], rho, e, u)
+    ps = 3.4 * rho * e - 4.4 * 0.6
+    pt = 1.0 * 2.0**2 / 7.0 * (rho**7.0 - 1.0)
+    np.testing.assert_allclose(P, [ps, ps, pt, pt, pt + p0, pt + p0], rtol=1e-13)
+    np.testing.assert_allclose(c, [math.sqrt(4.4 * (ps + 0.6) / rho)] * 2
+                               + [2.0 * rho**3.0] * 4, rtol=1e-13)
+    pstar = [Pk + rho * (ck + sk * u) * u for Pk, ck, sk in zip(P, c, [0, s, 0, s, 0, s])]
+    np.testing.assert_allclose(f / f[0], np.array(pstar) / pstar[0], rtol=1e-12)

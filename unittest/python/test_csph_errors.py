@@ -103,6 +103,16 @@ def test_eos_bad_gamma(run):
     fails(run, inp(eos="fix eos all csph/eos 1*2 ideal/gas 0.9\n"), "gamma must be > 1")
 
 
+@pytest.mark.parametrize("model, needle", [
+    ("stiffened/gas 1.0 0.5", "gamma must be > 1"), ("stiffened/gas 4.4 -0.1", "p_inf must be >= 0"),
+    ("tait 0.0 1.0 7.0", "rho0 must be > 0"), ("tait 1.0 -1.0 7.0", "c0 must be > 0"),
+    ("tait 1.0 1.0 0.0", "gamma must be > 0"), ("tait 1.0 1.0 7.0 p0", "missing p0"),
+])
+def test_eos_stiffened_gas_and_tait_refusals(run, model, needle):
+    out = fails(run, inp(eos=f"fix eos all csph/eos 1*2 {model}\n"), needle)
+    assert "Last input line: fix eos" in out
+
+
 def test_eos_unknown_keyword(run):
     fails(run, inp(eos="fix eos all csph/eos 1*2 ideal/gas 1.4 foo 2\n"),
           "Unknown fix csph/eos keyword: foo")
