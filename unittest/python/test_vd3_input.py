@@ -1,7 +1,8 @@
 """VD3: bad input gives clear errors; restart, slab, box deformation."""
 import pytest
 
-from vd3_inputs import LJ_MELT, THERMO, assert_same_thermo, read_tags, tag_dump
+from csph_vd3.lmp import lammps
+from vd3_inputs import LJ_2D, LJ_MELT, THERMO, assert_same_thermo, read_tags, tag_dump
 
 BOX_ONLY = LJ_MELT.split("create_atoms")[0]
 
@@ -40,6 +41,74 @@ def test_bad_input(run, tmp_path, deck, message):
     res = run(deck, nprocs=2, cwd=tmp_path)
     assert not res.ok
     assert message in _error(res), _error(res) or res.stdout[-1500:]
+
+
+# the refusals of comm_vd3.cpp, vd3.cpp and fix_vd3_balance.cpp that the decks above do not
+# reach, in one serial LAMMPS (Python module, clear between the decks: no process per deck)
+FLAT = """units lj
+boundary p p f
+region box block 0 100 0 100 0 0.0001 units box
+create_box 1 box
+create_atoms 1 single 1 1 0.00005 units box
+create_atoms 1 single 50 50 0.00005 units box
+mass 1 1.0
+pair_style lj/cut 2.5
+pair_coeff 1 1 1.0 1.0
+neighbor 0.3 nsq
+fix 1 all nve
+"""
+SERIAL_REFUSALS = [
+    (LJ_MELT.replace("neighbor 0.3 bin", "neighbor 0.3 multi") + "comm_modify mode multi\nvd3\n"
+     "run 0", "The vd3 decomposition requires comm_modify mode single"),
+    ("atom_modify first g\n" + LJ_MELT + "group g type 1\ncomm_modify group g\nvd3\nrun 0",
+     "The vd3 decomposition does not support comm_modify group"),
+    (LJ_MELT.replace("block 0 6 0 6 0 6", "block 0 1 0 1 0 1") + "vd3\nrun 0",
+     "Communication cutoff 2.8 for vd3 exceeds the periodic box length 1.679"),
+    ("atom_modify id no\n" + LJ_MELT + "vd3\nrun 0\ncreate_atoms 1 single 0.1 0.1 0.1\nrun 0",
+     "Atoms were added under vd3 without atom IDs: cannot find duplicates"),
+    (LJ_2D + "vd3 init lattice 1 1 2", "vd3 init lattice needs Nz = 1 in 2d"),
+    (LJ_MELT + "vd3 init random 0", "vd3 init random seed must be > 0"),
+    (LJ_MELT + "vd3 init file nothere.txt", "Cannot read vd3 generator file nothere.txt"),
+    (LJ_MELT + "vd3 slab w", "vd3 slab axis must be x, y or z"),
+    (LJ_2D + "vd3 slab x", "vd3 slab is for 3d boxes"),
+    (LJ_MELT + "vd3\nvd3 off brick now", "Illegal vd3 off command"),
+    (LJ_MELT + "vd3\nvd3 off grid", "vd3 off goes back to brick or tiled, not grid"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance 10 gain 0", "fix vd3/balance gain must be > 0, not 0"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance 10 scale box",
+     "fix vd3/balance scale must be cutoff or distance"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance 10 speed 2", "Unknown fix vd3/balance keyword speed"),
+    (LJ_MELT + "vd3\nfix b all vd3/balance 10 cells nodir/cells.txt",
+     "Cannot open fix vd3/balance cells file nodir/cells.txt"),
+    (LJ_MELT + "variable v equal 1.0\nvd3\nfix b all vd3/balance 10 load v_v\nrun 0",
+     "Variable v for fix vd3/balance is not atom-style"),
+    # the lists of the last run are gone after the next init: refused at the second run
+    (LJ_MELT + "run 0\npair_style none\nvd3\nfix b all vd3/balance 10 load pairs\nrun 0\nrun 0",
+     "Fix vd3/balance load pairs needs a perpetual pair neighbor list"),
+    # a flat box of 4096 x 4096 load bins (5 values each) does not fit one message
+    (FLAT + "vd3\nfix b all vd3/balance 2 iterations 2 grid 64\nrun 4",
+     "Fix vd3/balance grid 64 needs 83886080 values per move for 1 ranks"),
+]
+
+
+@pytest.fixture(scope="module")
+def serial_lmp():
+    inst = lammps(check=False)
+    yield inst
+    inst.close()
+
+
+@pytest.mark.parametrize("deck, message", SERIAL_REFUSALS,
+                         ids=[m.split(" for ")[0][:40] for _, m in SERIAL_REFUSALS])
+def test_refusal(serial_lmp, deck, message):
+    serial_lmp.command("clear")
+    with pytest.raises(Exception) as err:
+        serial_lmp.commands_string(deck)
+    # "ERROR: " or, from error->one, "ERROR on proc 0: "; the Python module cuts the message
+    # at 100 characters
+    text = str(err.value)
+    head = text.split(": ", 1)[0] + ": "
+    assert head in ("ERROR: ", "ERROR on proc 0: ") and (text[len(head):].startswith(
+        message[:99 - len(head)])), text
 
 
 def test_kspace_pppm_refused(run, tmp_path):
