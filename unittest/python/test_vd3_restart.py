@@ -1,9 +1,11 @@
 """VD3 across a restart on another rank count: write_restart under vd3 on N ranks, read_restart on
 M ranks, vd3 and fix vd3/balance again, and the run goes on with the thermo of the uninterrupted
 run (to round-off), every atom owned once."""
+import numpy as np
 import pytest
 
-from vd3_inputs import LJ_2D, LJ_MELT, THERMO, assert_same_thermo, read_tags, tag_dump
+from vd3_inputs import (BUNCHED_4, LJ_2D, LJ_MELT, THERMO, assert_same_thermo, read_tags,
+                        tag_dump)
 
 FIX = "fix b all vd3/balance 20\n"
 OUT = THERMO + "thermo 50\n"
@@ -70,3 +72,48 @@ def test_restart_written_with_atoms_beyond_the_upper_face(run, tmp_path):
     for la, lb in zip(a, b):
         va, vb = [float(v) for v in la.split()], [float(v) for v in lb.split()]
         assert va == pytest.approx(vb, abs=1e-9)
+
+
+def _cells(path):
+    """{step: [(gx, gy, gz, weight) of every rank]} of a fix vd3/balance cells file"""
+    snaps, step = {}, None
+    lines = path.read_text().splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            snaps[step] = []
+        elif line.startswith("cell "):
+            snaps[step].append(tuple(float(v) for v in line.split()[2:6]))
+    return snaps
+
+
+def test_power_weights_survive_a_restart(run, tmp_path):
+    """power cells from a bunched start on 4 ranks: after write_restart at step 200, read_restart,
+    a vd3 command with other generators and fix vd3/balance with the same ID restore the
+    generators and power weights of step 200 (the weights are far from 0 by then), and the run
+    goes on with the decomposition of the uninterrupted run: the same fewest/most atoms per
+    rank and imbalance at every move, the same cells at the end, the same thermo"""
+    fix = "fix b all vd3/balance 20 sigma 1.0 power yes cells cells.txt\n"
+    out = (THERMO.replace("atoms", "atoms f_b f_b[7] f_b[8]") + "thermo 20\n")
+    for d in ("full", "a", "b"):
+        (tmp_path / d).mkdir()
+    (tmp_path / "full" / "gens.txt").write_text(BUNCHED_4)
+    (tmp_path / "a" / "gens.txt").write_text(BUNCHED_4)
+    full = run(LJ_MELT + "vd3 init file gens.txt\n" + fix + out + "run 300\n", nprocs=4,
+               cwd=tmp_path / "full")
+    first = run(LJ_MELT + "vd3 init file gens.txt\n" + fix + out + "run 200\nwrite_restart r.bin\n",
+                nprocs=4, cwd=tmp_path / "a")
+    assert full.ok and first.ok, first.stdout[-2000:] + first.stderr[-2000:]
+    second = run("read_restart ../a/r.bin\n" + _tail(LJ_MELT) + "vd3 init random 99\n" + fix + out
+                 + "run 100\n", nprocs=4, cwd=tmp_path / "b")
+    assert second.ok, second.stdout[-2000:] + second.stderr[-2000:]
+    assert "fix vd3/balance: 4 generators from restart" in second.stdout
+    ref, got = _cells(tmp_path / "full" / "cells.txt"), _cells(tmp_path / "b" / "cells.txt")
+    assert max(abs(c[3]) for c in ref[200]) > 1.0     # (box 10.1; the generators 1 to 2 apart)
+    for step in (200, 300):      # at the setup of the continued run, and after its last move
+        np.testing.assert_allclose(got[step], ref[step], rtol=1e-9, atol=1e-9, err_msg=str(step))
+    rows, refrows = second.thermo[-1], full.thermo[-1][10:]
+    assert [(r["Step"], r["f_b[7]"], r["f_b[8]"]) for r in rows] == \
+        [(r["Step"], r["f_b[7]"], r["f_b[8]"]) for r in refrows]
+    assert [r["f_b"] for r in rows] == pytest.approx([r["f_b"] for r in refrows], rel=1e-12)
+    assert_same_thermo(rows, refrows, 1e-9)
