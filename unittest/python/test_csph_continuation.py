@@ -188,3 +188,42 @@ def test_restart_written_during_a_run_continues(run, tmp_path, hub, pair):
     d = rel(load(tmp_path / "one.dump"), load(tmp_path / "restart.dump"))
     print(f"\n[restart {N} | {hub or 'adaptive'}] {d:.2e}")
     assert d <= TOL
+
+
+DECK_3D = """
+units lj
+atom_style atomic
+boundary p p p
+lattice sc 1.0
+region box block 0 5 0 5 0 5
+create_box 1 box
+mass 1 1.0
+fix hub all csph
+fix eos all csph/eos 1 ideal/gas 1.4
+{atoms}
+pair_style csph
+pair_coeff * * 1.6
+neighbor 0.3 bin
+"""
+
+
+def test_data_file_of_a_3d_run(run, tmp_path):
+    """write_data after a 3-D run, read_data of it: the rates and the evaluation state are
+    non-zero then, and a line of the hub's section (id + 14 values) is longer than the 256
+    characters that read_data of the pinned LAMMPS reads of a line, so it stops with an
+    "Incorrect format" error (an open limitation, in doc/fix_csph.rst Restrictions). The test
+    passes if that limitation goes; it fails if the read fails in any other way."""
+    atoms = ("create_atoms 1 box\ndisplace_atoms all random 0.1 0.1 0.1 8783 units box\n"
+             "variable rho atom 1.0+0.2*sin(2*PI*x/lx)*cos(2*PI*y/ly)\n"
+             "set group all d_csph_rho v_rho\nset group all d_csph_e 2.0\n"
+             "velocity all create 0.05 4928 loop geom\n")
+    wrote = run(DECK_3D.format(atoms=atoms) + "run 10\nwrite_data moved.data\n", cwd=tmp_path)
+    check_ok(wrote)
+    lines = (tmp_path / "moved.data").read_text().split("hub_CSPH_STATE")[1].splitlines()[2:]
+    assert max(len(l) for l in lines if l.strip()) > 256
+    back = run(DECK_3D.format(atoms="read_data moved.data add merge fix hub_CSPH_STATE NULL "
+                                    "hub_CSPH_STATE") + "run 0\n", cwd=tmp_path)
+    if not back.ok:
+        out = back.stdout + back.stderr
+        assert "Incorrect format in hub_CSPH_STATE section of data file" in out, out[-1500:]
+        pytest.xfail("read_data reads at most 256 characters of a line")
