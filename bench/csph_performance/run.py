@@ -31,9 +31,9 @@ sys.path.insert(0, str(HERE.parents[1] / "python"))
 
 from csph_vd3.cases import RunError, shock_tube  # noqa: E402
 from csph_vd3.cases.measure import l1, loop_stats, read_dump  # noqa: E402
-from csph_vd3.cases.riemann import RIEMANN  # noqa: E402
+from csph_vd3.cases.riemann_problems import RIEMANN  # noqa: E402
 from csph_vd3.paths import lammps_paths  # noqa: E402
-from csph_vd3.riemann_exact import sample  # noqa: E402
+from csph_vd3.exact.riemann import sample  # noqa: E402
 from csph_vd3.runner import run_lammps  # noqa: E402
 
 METHODS = {  # name: (solver, order, limiter, density)

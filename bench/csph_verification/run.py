@@ -208,7 +208,7 @@ def main():
           "Regenerate: `build/venv/bin/python bench/csph_verification/run.py` "
           "(serial runs, wall = LAMMPS loop time; 2 shared cores, times carry 10-50 % noise).",
           "", provenance(), "",
-          "Cases and measures: python/csph_vd3/cases/ (riemann.py, noh.py, sedov.py, stiff.py). "
+          "Cases and measures: python/csph_vd3/cases/ (riemann_problems.py, noh.py, sedov.py, stiff.py). "
           "L1 = volume-weighted mean |f - f_exact| over the case's window; Sedov 'L1_R' is the "
           "relative shock-radius error; tin_wall errors are normalised by rho0, 930 m/s, 27.09 GPa; "
           "tin_air: rho over the tin / rho0, u / u* (1883.6 m/s), p / 27.09 GPa over -0.8..0.4 mm, "

@@ -135,7 +135,7 @@ def pictures(problem, tmp):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.patches import Polygon
-    from csph_vd3.vd3_cells import read_cells, read_dump
+    from csph_vd3.vd3_cellfile import read_cells, read_dump
     cwd = tmp / f"{problem}_{TARGET}_cells"
     deck = (HERE / "in.vd3_bench").read_text()
     deck = deck.replace('"dump d all custom ${dumpevery} owners.dump id c_p"',

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from csph_vd3.riemann_exact import State, sample
+from csph_vd3.exact.riemann import State, sample
 
 dump = sys.argv[1] if len(sys.argv) > 1 else "dump.shock_tube"
 png = Path(sys.argv[2] if len(sys.argv) > 2 else "out/shock_tube.png")

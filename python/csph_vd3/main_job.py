@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from csph_vd3 import riemann_exact as rx
+from csph_vd3.exact import riemann as rx
 from csph_vd3.errors import l1_profile
 from csph_vd3.lmp import lammps
 from csph_vd3.paths import BUILD, lammps_paths

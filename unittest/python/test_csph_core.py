@@ -8,7 +8,7 @@ import pytest
 
 from csph_decks import SMOOTH_STATE
 
-from csph_vd3.riemann_exact import State, sample
+from csph_vd3.exact.riemann import State, sample
 
 GAMMA = 1.4
 
@@ -380,12 +380,12 @@ def collision_plateau(path):
     return np.mean(d[m, 2]), np.mean(d[m, 3])
 
 
-# exact two-shock state: rho* = 2.079, p* = 2.927 (csph_vd3.riemann_exact); measured
+# exact two-shock state: rho* = 2.079, p* = 2.927 (csph_vd3.exact.riemann); measured
 # continuity 2.072 / 2.917 (2.064 / 2.905 with the former neighbour-volume form), summation
 # 2.080 / 2.926, riemann 1.764 / 2.458
 @pytest.mark.parametrize("density", ["continuity", "summation"])
 def test_symmetric_collision_plateau(run, tmp_path, density):
-    from csph_vd3.riemann_exact import State, star_densities, star_state
+    from csph_vd3.exact.riemann import State, star_densities, star_state
     left, right = State(1.0, 1.0, 1.0), State(1.0, -1.0, 1.0)
     p_star = star_state(left, right, 1.4)[0]
     rho_star = star_densities(left, right, 1.4)[0]

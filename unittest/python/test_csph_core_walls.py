@@ -95,7 +95,7 @@ def test_csph_mirror_wall_reflected_shock(run, tmp_path):
     dx = 0.01 and 0.005 alike: p = 2.75 (-6 %), shock at 0.185: the SPH gradient sum on the
     anisotropically compressed lattice (x spacing / 2, y unchanged) is ~6 % short of 1, so the
     momentum flux P * sum is right while P itself is low."""
-    from csph_vd3.riemann_exact import State, star_state
+    from csph_vd3.exact.riemann import State, star_state
     p_star, u_star = star_state(State(1.0, 1.0, 1.0), State(1.0, -1.0, 1.0), 1.4)[:2]
     text = WALL_GAS.format(wall="fix w all wall/reflect xlo EDGE").replace(
         "pair_style csph solver hllc order 1 h adaptive 1.6",

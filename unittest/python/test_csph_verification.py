@@ -12,13 +12,13 @@ import numpy as np
 import pytest
 
 from csph_vd3.cases import RunError, run_case
-from csph_vd3.cases.riemann import RIEMANN
+from csph_vd3.cases.riemann_problems import RIEMANN
 
 # (case, method, resolution): (measured L1(rho), next coarser level's L1(rho)); table values
 TABLE = {
     ("sod", "csph-o1-acoustic", 100): (0.02715, 0.04089),
     ("sod", "csph-o2-hllc-vanleer", 100): (0.0122, 0.02451),
-    # 123 on the staggered strip (cases/riemann.py STAGGER), plugin of this branch
+    # 123 on the staggered strip (cases/riemann_problems.py STAGGER), plugin of this branch
     ("123", "csph-o1-acoustic", 100): (0.0392, 0.070),
     ("123", "csph-o2-hllc-vanleer", 100): (0.024, 0.0532),
     ("blast_left", "csph-o1-acoustic", 100): (0.233, 0.4058),
@@ -269,9 +269,9 @@ def test_dense_gas_into_vacuum(tmp_path):
 def test_nonphysical_state_stops_with_named_error(tmp_path):
     """A step far beyond the CFL limit makes the state non-physical: LAMMPS stops with an
     error naming the atom, the step and the quantity, never writes NaNs."""
-    from csph_vd3.cases import methods, riemann
+    from csph_vd3.cases import methods, riemann_problems
     meth = methods.CSPH()
-    text, _ = riemann.input_text(RIEMANN["sod"], meth, 50)
+    text, _ = riemann_problems.input_text(RIEMANN["sod"], meth, 50)
     text = text.replace(f"fix hub all csph cfl {meth.cfl!r}", "fix hub all csph adaptive no")
     lines = []
     for ln in text.splitlines():
@@ -279,5 +279,5 @@ def test_nonphysical_state_stops_with_named_error(tmp_path):
             ln = f"timestep {100 * float(ln.split()[1])!r}"
         lines.append(ln)
     with pytest.raises(RunError, match=r"CSPH non-physical state: atom \d+ at step \d+: \w"):
-        riemann.run_input("\n".join(lines) + "\n", cwd=tmp_path)
+        riemann_problems.run_input("\n".join(lines) + "\n", cwd=tmp_path)
     assert not (tmp_path / "final.dump").exists()

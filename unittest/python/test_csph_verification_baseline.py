@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 from csph_vd3.cases import RunError, run_case, shock_tube
-from csph_vd3.cases.riemann import RIEMANN, input_text
+from csph_vd3.cases.riemann_problems import RIEMANN, input_text
 from csph_vd3.cases.methods import method
-from csph_vd3.riemann_exact import wave_speeds
+from csph_vd3.exact.riemann import wave_speeds
 
 
 @pytest.fixture(scope="module")
@@ -23,7 +23,7 @@ def test_lammps_sph_sod_error_within_measured(sod100):
     accuracy fails the test; and at least 0.012, since an error near the finer level's 0.0087
     would mean that the exact solution or the measurement changed, not LAMMPS.  (With the
     example's support of 4 spacings the error stalls at 0.013: the 1-D expansion stretches the
-    x-spacing 2.35x; see python/csph_vd3/cases/riemann.py SUPPORT.)"""
+    x-spacing 2.35x; see python/csph_vd3/cases/riemann_problems.py SUPPORT.)"""
     m = sod100
     assert m.particles % 4 == 0 and m.particles > 400  # 4 rows, window plus padding
     assert abs(m.t_final - 0.2) < 1e-12
@@ -53,7 +53,7 @@ def test_lammps_sph_sod_waves_where_exact(sod100):
 
 
 def test_exact_profile_in_measurement_is_the_exact_solution(sod100):
-    from csph_vd3.riemann_exact import sample
+    from csph_vd3.exact.riemann import sample
     p = sod100.profile
     s = RIEMANN["sod"]
     rex, uex, pex = sample(p["x"], 0.2, s.left, s.right, 0.5)

@@ -1,10 +1,10 @@
-"""The exact ideal-gas Riemann solver (python/csph_vd3/riemann_exact.py) against Toro's
+"""The exact ideal-gas Riemann solver (python/csph_vd3/exact/riemann.py) against Toro's
 published star states and wave speeds (Toro 2009, Tables 4.1/4.3),
 and the self-consistency of its sampled solution with the Euler flux balance."""
 import numpy as np
 import pytest
 
-from csph_vd3.riemann_exact import (TORO_TESTS, State, conserved, flux, sample, star_densities,
+from csph_vd3.exact.riemann import (TORO_TESTS, State, conserved, flux, sample, star_densities,
                                     star_state, wave_speeds)
 
 # Toro Table 4.3 (5-6 significant digits): p*, u*, rho*L, rho*R

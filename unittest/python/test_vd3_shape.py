@@ -2,7 +2,7 @@
 lloyd (Lloyd steps at setup); the physics stays that of comm brick."""
 import pytest
 
-from csph_vd3.vd3_cells import read_cells
+from csph_vd3.vd3_cellfile import read_cells
 from csph_vd3.vd3_static import BUNCHED_2D_8, LJ_WALLS_2D
 from vd3_inputs import LJ_2D, THERMO, assert_same_thermo, read_tags, tag_dump
 

@@ -6,18 +6,18 @@
 
 Each run returns a csph_vd3.cases.measure.Measurement.
 """
-from csph_vd3.cases import riemann
+from csph_vd3.cases import riemann_problems
 from csph_vd3.cases.measure import Measurement, RunError
 from csph_vd3.cases.methods import method
 
-RIEMANN_CASES = tuple(riemann.RIEMANN)
+RIEMANN_CASES = tuple(riemann_problems.RIEMANN)
 
 
 def run_case(case: str, method="lammps-sph", resolution=100, **kw) -> Measurement:
     """Run any verification case by name (Riemann cases: sod, 123, blast_left, collision,
     lammps_tube; 'noh_planar', 'noh_cyl', 'sedov' in their modules)."""
-    if case in riemann.RIEMANN:
-        return riemann.run(case, method, resolution, **kw)
+    if case in riemann_problems.RIEMANN:
+        return riemann_problems.run(case, method, resolution, **kw)
     import importlib
     for name in ("noh", "sedov", "stiff"):
         try:
@@ -35,7 +35,7 @@ def shock_tube(resolution=200, method="lammps-sph", case="sod", **kw) -> Measure
     Measurement: .l1 {'rho','u','p'}, .wall (s, LAMMPS loop time), .particles, .steps,
     .profile {'x','rho','u','p','rho_ex','u_ex','p_ex'} sorted by x.  case='lammps_tube' is
     LAMMPS's examples/PACKAGES/sph/shock_tube set-up (resolution 1 = the example's lattice)."""
-    return riemann.run(case, method, resolution, **kw)
+    return riemann_problems.run(case, method, resolution, **kw)
 
 
 __all__ = ["run_case", "shock_tube", "Measurement", "RunError", "method", "RIEMANN_CASES"]

@@ -62,8 +62,8 @@ def strip(meth, slabs, dx, mats, units, rows=4, boundary="s p p"):
 
 
 def input_text(case, meth, resolution, support=None):
-    if case == "vacuum":  # a 1-D expansion: the strip support (see riemann.SUPPORT)
-        from csph_vd3.cases.riemann import SUPPORT
+    if case == "vacuum":  # a 1-D expansion: the strip support (see riemann_problems.SUPPORT)
+        from csph_vd3.cases.riemann_problems import SUPPORT
         support = support or SUPPORT
     support = support or meth.support
     if case == "vacuum":

@@ -1,7 +1,7 @@
 """Riemann problems as 2-D strips of many rows (default 10), square or hexagonal lattice, for the
 accuracy work of CSPH's default setting against LAMMPS's SPH package, with both L1 definitions.
 
-The strips of cases/riemann.py have 4 staggered rows and a support of 6 spacings for every
+The strips of cases/riemann_problems.py have 4 staggered rows and a support of 6 spacings for every
 method; these have the lattice a user would build (rows aligned, `rows` of them across the
 periodic width) and each method at its own recommended smoothing:
 
@@ -26,10 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
-from csph_vd3.cases import riemann as R
+from csph_vd3.cases import riemann_problems as R
 from csph_vd3.cases.measure import Measurement, final_time, loop_stats, read_dump, run_input
 from csph_vd3.cases.methods import LammpsSPH
-from csph_vd3.riemann_exact import sample
+from csph_vd3.exact.riemann import sample
 
 ROWS = 10
 CSPH_H = 1.6           # pair_coeff h in spacings (h at rest)
@@ -44,7 +44,7 @@ def _csph_lines(dx, options, fix_options):
 
 def input_text(case, method, resolution, rows=ROWS, lattice="sq", drift=0.0, options="",
                fix_options=""):
-    """LAMMPS input of `case` (key of riemann.RIEMANN) for `method` ('csph' or 'lammps-sph')."""
+    """LAMMPS input of `case` (key of riemann_problems.RIEMANN) for `method` ('csph' or 'lammps-sph')."""
     spec = R.RIEMANN[case]
     xlo, xhi, dx = R.geometry(spec, resolution, 6.0)
     xlo -= abs(drift) * spec.t_end

@@ -9,7 +9,7 @@ import numpy as np
 
 from csph_vd3.cases.measure import Measurement, final_time, l1, loop_stats, read_dump, run_input
 from csph_vd3.cases.methods import Material, method as get_method
-from csph_vd3.riemann_exact import TORO_TESTS, State, sample, wave_speeds
+from csph_vd3.exact.riemann import TORO_TESTS, State, sample, wave_speeds
 
 
 @dataclass(frozen=True)

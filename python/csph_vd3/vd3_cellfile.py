@@ -1,6 +1,6 @@
 """Read the cell file of fix vd3/balance (keyword `cells`) and draw cells over particles.
 
-    python -m csph_vd3.vd3_cells cells.txt [--dump atoms.dump] [--step N] [-o cells.png]
+    python -m csph_vd3.vd3_cellfile cells.txt [--dump atoms.dump] [--step N] [-o cells.png]
 
 The cells file holds snapshots: an ITEM line, the timestep, then per rank
 `cell rank gx gy gz weight nverts nfaces`, nverts vertex lines and nfaces face lines
