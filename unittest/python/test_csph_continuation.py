@@ -8,22 +8,13 @@ The relative differences (max |a - b| / max |a| per quantity) are printed (pytes
 import numpy as np
 import pytest
 
-from csph_decks import SMOOTH_STATE
+from csph_decks import PERIODIC_SQUARE_2D, SMOOTH_STATE
 
 N = 20
 TOL = 1e-13
 BOX_L = 1.2    # the periodic box of BOX: 12 spacings of 0.1 in x and y
 
-BOX = """
-units lj
-dimension 2
-atom_style atomic
-boundary p p p
-variable dx equal 0.1
-variable L equal 12*v_dx
-region box block 0 $(v_L) 0 $(v_L) -0.5 0.5 units box
-create_box 1 box
-"""
+BOX = PERIODIC_SQUARE_2D
 
 SETUP = """
 mass 1 $(v_dx^2)

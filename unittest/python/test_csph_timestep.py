@@ -7,27 +7,16 @@ import re
 import numpy as np
 import pytest
 
+from csph_decks import PERIODIC_SQUARE_2D, SMOOTH_STATE
 from csph_vd3.lmp import lammps
 
 H = 0.16
-DECK = """
-units lj
-dimension 2
-atom_style atomic
-boundary p p p
-variable dx equal 0.1
-variable L equal 12*v_dx
-region box block 0 $(v_L) 0 $(v_L) -0.5 0.5 units box
-create_box 1 box
-lattice sq $(1.0/v_dx^2) origin 0.5 0.5 0.0
+DECK = PERIODIC_SQUARE_2D + """lattice sq $(1.0/v_dx^2) origin 0.5 0.5 0.0
 create_atoms 1 box
 mass 1 $(v_dx^2)
 fix hub all csph {kw}
 fix eos all csph/eos 1 ideal/gas 1.4
-variable rho atom 1.0+0.2*sin(2*PI*x/v_L)*cos(2*PI*y/v_L)
-variable e atom 2.5+0.4*cos(2*PI*x/v_L)
-set type 1 d_csph_rho v_rho
-set type 1 d_csph_e v_e
+""" + SMOOTH_STATE + """velocity all set 0.0 0.0 0.0
 pair_style csph h fixed
 pair_coeff * * {h}
 neighbor 0.03 bin
