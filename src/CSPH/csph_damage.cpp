@@ -28,7 +28,7 @@ std::vector<FieldSpec> Damage::fields() const
   // csph_damage_eval: D as the step began, which the pair style reads on ghosts too (a failed
   // neighbour has no shear impedance and takes no tension), kept apart from D (updated at the
   // end of the step) so that a continued run re-evaluates its last step with the same one
-  return {{"csph_damage", 0}, {"csph_damage_eval", 0, true}};
+  return {{"csph_damage", 0, false, "DAMAGE"}, {"csph_damage_eval", 0, true, "DAMAGE"}};
 }
 
 const std::vector<std::string> &LAMMPS_NS::CSPH::damage_model_names()

@@ -6,7 +6,8 @@
 ------------------------------------------------------------------------- */
 
 // per-atom fields of CSPH as an internal fix property/atom: they migrate with the atoms, are
-// written to restarts and data files, can be set with "set" and dumped
+// written to restarts, can be set with "set" and dumped. Data files: the fix that made them
+// writes the fields that are state (FieldSpec::section) in sections of its own (DataSections)
 
 #ifndef LMP_CSPH_FIELDS_H
 #define LMP_CSPH_FIELDS_H
@@ -14,12 +15,45 @@
 #include "csph_submodel.h"
 #include "pointers.h"
 
+#include <cstdio>
+
 namespace LAMMPS_NS {
 namespace CSPH {
 
-  // adds fix <id> all property/atom with those of the fields that do not exist yet (the
-  // fields of one model used by two fixes are made once); false if all exist (no fix made)
-  bool add_fields(LAMMPS *lmp, const std::string &id, const std::vector<FieldSpec> &fields);
+  // adds fix <id> all property/atom (writedata no) with those of the fields that do not exist
+  // yet (the fields of one model used by two fixes are made once); returns the fields made
+  // (none: no fix made)
+  std::vector<FieldSpec> add_fields(LAMMPS *lmp, const std::string &id,
+                                    const std::vector<FieldSpec> &fields);
+
+  // the data file sections of the fields a fix made: section "<fix ID>_CSPH_<S>" holds, in
+  // the order of the fields, those with FieldSpec::section S; a line is the atom ID and at
+  // most MAXVALUES values written exactly and shortest ("{}" of fmt, at most 24 characters):
+  // read_data (read_data.cpp MAXLINE 256, utils::fgets_trunc) reads at most 254 characters
+  // of a line and drops the rest. The fix forwards its write_data_section_*() and
+  // read_data_section() to these; read_data reads them with "fix <fix ID> NULL <section>"
+  class DataSections : protected Pointers {
+   public:
+    static constexpr int MAXVALUES = 9;
+    DataSections(LAMMPS *lmp) : Pointers(lmp) {}
+    void set(const std::string &fixid, const std::vector<FieldSpec> &made);
+    int count() const { return (int) sections.size(); }
+    // "fix ID NULL name" for each section, for the log and errors
+    std::string read_data_keywords(const std::string &fixid) const;
+    void size(int m, int &nx, int &ny) const;
+    void pack(int m, double **buf) const;
+    void keyword(int m, FILE *fp) const;
+    void write(int m, FILE *fp, int n, double **buf) const;
+    bool read(const char *keyword, int n, char *buf, tagint id_offset) const;    // false: not ours
+
+   private:
+    struct Section {
+      std::string name;
+      std::vector<FieldSpec> fields;
+      int nvalues;
+    };
+    std::vector<Section> sections;
+  };
 
 }    // namespace CSPH
 }    // namespace LAMMPS_NS

@@ -30,7 +30,7 @@ namespace CSPH {
    public:
     Family family() const override { return Family::FRACTURE; }
     // csph_broken: the number of pairs of the particle that have broken (local atoms only)
-    std::vector<FieldSpec> fields() const override { return {{"csph_broken", 0, false}}; }
+    std::vector<FieldSpec> fields() const override { return {{"csph_broken", 0, false, "FRACTURE"}}; }
     double inv_f = 0.0;    // density: a pair breaks below rho0 inv_f (inv_f = 1 / f)
   };
 

@@ -34,9 +34,16 @@ std::vector<FieldSpec> Strength::fields() const
   // a run that continues re-evaluates its last step with the same one; csph_yield_eval 1 where
   // the evaluation state was returned to the yield surface (the pair style reads it on ghosts
   // too: the density of a yielding pair in tension, pair_csph_flux.h)
-  return {{"csph_S", 6},        {"csph_S_eval", 6, true}, {"csph_dS", 6},
-          {"csph_vgrad", 9},    {"csph_vgrad_eval", 9, true}, {"csph_epsp", 0},
-          {"csph_epsdot", 0},   {"csph_yield_eval", 0, true}};
+  // (data files: S and eps_p the state, the evaluation state of the last step for a run that
+  // continues; the rates and the gradient of the last evaluation are computed anew at setup)
+  return {{"csph_S", 6, false, "STRESS"},
+          {"csph_S_eval", 6, true, "STRESS_EVAL"},
+          {"csph_dS", 6},
+          {"csph_vgrad", 9},
+          {"csph_vgrad_eval", 9, true, "VGRAD_EVAL"},
+          {"csph_epsp", 0, false, "STRESS"},
+          {"csph_epsdot", 0},
+          {"csph_yield_eval", 0, true, "STRESS_EVAL"}};
 }
 
 const std::vector<std::string> &LAMMPS_NS::CSPH::strength_model_names()

@@ -30,6 +30,9 @@ namespace CSPH {
     std::string name;
     int cols;
     bool ghost = false;
+    // the data file section of the field ("<fix ID>_CSPH_<section>": csph_fields.h); nullptr
+    // for a field that setup computes anew from the others (a rate, P, c): not in data files
+    const char *section = nullptr;
   };
 
   enum class Family { EOS, STRENGTH, DAMAGE, FRACTURE };

@@ -49,11 +49,11 @@ class DamageJH2 : public Damage {
     std::vector<FieldSpec> f = Damage::fields();
     // dP of the particle (the step's end updates it) and the one in effect in the step
     if (bulking > 0.0) {
-      f.push_back({"csph_bulk", 0});
-      f.push_back({"csph_bulk_eval", 0});
+      f.push_back({"csph_bulk", 0, false, "DAMAGE"});
+      f.push_back({"csph_bulk_eval", 0, false, "DAMAGE"});
     }
     // the average (taken of csph_damage_eval, D as the step began)
-    if (nonlocal) f.push_back({"csph_damage_nl", 0, true});
+    if (nonlocal) f.push_back({"csph_damage_nl", 0, true, "DAMAGE"});
     return f;
   }
 };

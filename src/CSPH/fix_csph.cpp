@@ -35,6 +35,7 @@
 #include "modify.h"
 #include "output.h"
 #include "pair.h"
+#include "tokenizer.h"
 #include "update.h"
 
 #include <algorithm>
@@ -45,20 +46,23 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-// the fields of the hub itself, in the order of the columns of data files and restarts; the
+// the fields of the hub itself, in the order of the columns of restarts (data files: those with
+// a section, in this order; the others setup computes anew from them); the
 // sub-models add theirs when their fixes are created (fix csph/eos post_constructor)
 static const std::vector<CSPH::FieldSpec> &hub_fields()
 {
   // ghost: the evaluation state the pair style reads (comm_state packs these four itself)
   static const std::vector<CSPH::FieldSpec> fields{
-      {"csph_rho", 0},  {"csph_e", 0},  {"csph_p", 0, true},     {"csph_c", 0, true},
-      {"csph_drho", 0}, {"csph_de", 0}, {"csph_epred", 0},       {"csph_rho_eval", 0, true},
-      {"csph_acc", 3},  {"csph_v_eval", 3, true}};
+      {"csph_rho", 0, false, "HYDRO"},      {"csph_e", 0, false, "HYDRO"},
+      {"csph_p", 0, true},                  {"csph_c", 0, true},
+      {"csph_drho", 0},                     {"csph_de", 0},
+      {"csph_epred", 0, false, "HYDRO"},    {"csph_rho_eval", 0, true, "HYDRO"},
+      {"csph_acc", 3},                      {"csph_v_eval", 3, true, "HYDRO"}};
   return fields;
 }
 
 FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), id_state(nullptr), summation_pending(false), summation_deficient(false),
+    Fix(lmp, narg, arg), id_state(nullptr), data(lmp), summation_pending(false), summation_deficient(false),
     nmax_fpair(0), fpair(nullptr), strength_flag(false), is(-1), ise(-1), ids(-1), ivg(-1), ivge(-1), iepsp(-1),
     iepsdot(-1), iyld(-1), idmg(-1), ibrk(-1), ibulke(-1), ibulk(-1), idnl(-1), idde(-1), dt_first(0.0), dt_pending(false),
     setup_mode(SETUP_NONE), have_state(false), state_hash(0), dt_next(0.0)
@@ -148,7 +152,9 @@ void FixCSPH::post_constructor()
   for (const auto &f : hub_fields())
     if (atom->find_custom(f.name.c_str(), flag, cols) >= 0)
       error->all(FLERR, "Fix csph: a per-atom property {} exists already", f.name);
-  CSPH::add_fields(lmp, id_state, hub_fields());
+  data.set(id, CSPH::add_fields(lmp, id_state, hub_fields()));
+  wd_header = 1;
+  wd_section = data.count();
 
   irho = atom->find_custom("csph_rho", flag, cols);
   ie = atom->find_custom("csph_e", flag, cols);
@@ -854,6 +860,44 @@ void FixCSPH::restart(char *buf)
   memcpy(&state_hash, &list[1], sizeof(double));
   dt_next = list[2];
   dt_first = list[3];
+}
+
+/* ----------------------------------------------------------------------
+   data files carry what a restart file carries, so that a run from one continues as from the
+   restart: the header line "<have> <hash> <dt_next> <dt_first> csph/state" (read_data ... fix
+   ID csph/state ID_CSPH_HYDRO) and the sections of the state (the hub's and the models'
+   fields). A data file without the line, or a state changed since, starts afresh.
+------------------------------------------------------------------------- */
+
+void FixCSPH::write_data_header(FILE *fp, int)
+{
+  const bool now = update->whichflag != 0;
+  const uint64_t hash = now ? hash_state() : state_hash;
+  const double dt = now ? (dt_pending ? 0.0 : update->dt) : dt_next;
+  if (comm->me == 0)
+    fmt::print(fp, "{} {} {} {} csph/state\n", (now || have_state) ? 1 : 0, hash, dt, dt_first);
+}
+
+void FixCSPH::read_data_header(char *line)
+{
+  try {
+    ValueTokenizer words(line);
+    if (words.count() != 5) throw TokenizerException("expected 5 words", line);
+    have_state = words.next_int() != 0;
+    state_hash = std::stoull(words.next_string());
+    dt_next = words.next_double();
+    dt_first = words.next_double();
+  } catch (std::exception &e) {
+    error->all(FLERR, "Fix csph: invalid csph/state line in the data file: {} ({})",
+               utils::trim(line), e.what());
+  }
+}
+
+void FixCSPH::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
+{
+  if (!data.read(keyword, n, buf, id_offset))
+    error->all(FLERR, "Fix csph {} has no data file section {} (its sections:{})", id, keyword,
+               data.read_data_keywords(id));
 }
 
 /* ---------------------------------------------------------------------- */

@@ -131,6 +131,9 @@ def test_split_and_restart_equal_one_run(run, tmp_path, hub, pair, nprocs):
         assert r1[2 * N][1] != r1[0][1]    # dt is chosen
 
 
+# read_data keywords of the hub's header line and section (fix ID hub)
+READ_3D = "fix hub csph/state hub_CSPH_HYDRO"
+
 CHANGES = {
     "velocity": "variable vnew atom vx+0.05*cos(2*PI*y/v_L)\nvelocity all set v_vnew NULL NULL\n",
     "set": "variable enew atom d_csph_e*1.1\nset group all d_csph_e v_enew\n",
@@ -150,7 +153,7 @@ def test_change_between_runs_is_a_new_start(run, tmp_path, hub, pair, change):
     wrote = run(text + "write_data changed.data\n", cwd=tmp_path, log="log.w")
     check_ok(wrote)
     fresh = run(BOX + SETUP.format(hub=hub)
-                + "read_data changed.data add merge fix hub_CSPH_STATE NULL hub_CSPH_STATE\n"
+                + f"read_data changed.data add merge {READ_3D}\n"
                 + PAIR.format(pair=pair) + f"run {N}\n" + DUMP.format(name="fresh.dump"),
                 cwd=tmp_path, log="log.f")
     check_ok(fresh)
@@ -163,6 +166,27 @@ def test_change_between_runs_is_a_new_start(run, tmp_path, hub, pair, change):
                 cwd=tmp_path, log="log.p")
     check_ok(plain)
     assert rel(a, load(tmp_path / "plain.dump")) > 1e-6
+
+
+@pytest.mark.parametrize("hub,pair", [CASES[1], CASES[2]])
+def test_data_file_continues_a_2d_run(run, tmp_path, hub, pair):
+    """run N; write_data; (new LAMMPS) read_data; run N equals run 2N (2-D, adaptive dt, order
+    2 and density summation)"""
+    one = run(first(hub, pair) + f"run {2 * N}\n" + DUMP.format(name="one.dump"), cwd=tmp_path,
+              log="log.one")
+    check_ok(one)
+    wrote = run(first(hub, pair) + f"run {N}\nwrite_data c.data\n", cwd=tmp_path, log="log.w")
+    check_ok(wrote)
+    # write_data writes the masses with 16 digits (write_data.cpp), 0.1^2 needs 17: the mass
+    # command after read_data gives the run's mass back (else the hub starts afresh)
+    again = run(BOX + SETUP.format(hub=hub) + f"read_data c.data add merge {READ_3D}\n"
+                + "mass 1 $(v_dx^2)\n" + PAIR.format(pair=pair) + f"run {N}\n" + DUMP.format(name="data.dump"),
+                cwd=tmp_path, log="log.data")
+    check_ok(again)
+    assert "state changed" not in again.stdout
+    d = rel(load(tmp_path / "one.dump"), load(tmp_path / "data.dump"))
+    print(f"\n[data file | {hub or 'adaptive'} | {pair}] {d:.2e}")
+    assert d <= TOL
 
 
 @pytest.mark.parametrize("hub,pair", [CASES[1], CASES[2]])
@@ -190,31 +214,96 @@ region box block 0 5 0 5 0 5
 create_box 1 box
 mass 1 1.0
 fix hub all csph
-fix eos all csph/eos 1 ideal/gas 1.4
+fix eos all csph/eos 1 {eos}
+{models}
 {atoms}
 pair_style csph
 pair_coeff * * 1.6
 neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+timestep 0.01
 """
 
+ATOMS_3D = ("create_atoms 1 box\ndisplace_atoms all random 0.1 0.1 0.1 8783 units box\n"
+            "variable rho atom 1.0+0.2*sin(2*PI*x/lx)*cos(2*PI*y/ly)\n"
+            "set group all d_csph_rho v_rho\nset group all d_csph_e 2.0\n"
+            "velocity all create 0.05 4928 loop geom\n")
 
-def test_data_file_of_a_3d_run(run, tmp_path):
-    """write_data after a 3-D run, read_data of it: the rates and the evaluation state are
-    non-zero then, and a line of the hub's section (id + 14 values) is longer than the 256
-    characters that read_data of the pinned LAMMPS reads of a line, so it stops with an
-    "Incorrect format" error (an open limitation, in doc/fix_csph.rst Restrictions). The test
-    passes if that limitation goes; it fails if the read fails in any other way."""
-    atoms = ("create_atoms 1 box\ndisplace_atoms all random 0.1 0.1 0.1 8783 units box\n"
-             "variable rho atom 1.0+0.2*sin(2*PI*x/lx)*cos(2*PI*y/ly)\n"
-             "set group all d_csph_rho v_rho\nset group all d_csph_e 2.0\n"
-             "velocity all create 0.05 4928 loop geom\n")
-    wrote = run(DECK_3D.format(atoms=atoms) + "run 10\nwrite_data moved.data\n", cwd=tmp_path)
+# a Mie-Grueneisen solid with von Mises strength and spall damage (gradual: D grows while
+# the tension exceeds the spall strength), prestressed, cold: the rarefied half is in tension
+SOLID_MODELS = ("fix str all csph/strength 1 von/mises 0.8 0.08\n"
+                "fix dmg all csph/damage 1 spall 0.05 time 0.5\n")
+SOLID_ATOMS = ATOMS_3D + ("set group all d_csph_e 0.01\nvariable sa atom 0.05*sin(2*PI*x/lx)\n"
+                          "set group all d2_csph_S[1] v_sa\nset group all d2_csph_S[2] -0.02\n"
+                          "variable sc atom 0.02-v_sa\nset group all d2_csph_S[3] v_sc\n"
+                          "set group all d2_csph_S[4] 0.01\n")
+
+# the sections of a data file of each kind of run and the read_data keywords that read them
+READ_SOLID = (READ_3D + " fix str NULL str_CSPH_STRESS fix str NULL str_CSPH_STRESS_EVAL"
+              " fix str NULL str_CSPH_VGRAD_EVAL fix dmg NULL dmg_CSPH_DAMAGE")
+DECKS_3D = {
+    "gas": dict(eos="ideal/gas 1.4", models="", atoms=ATOMS_3D, read=READ_3D),
+    "solid": dict(eos="mie/gruneisen 1.0 1.5 1.4 1.5", models=SOLID_MODELS, atoms=SOLID_ATOMS,
+                  read=READ_SOLID),
+}
+DUMP_3D = ("write_dump all custom {name} id x y z vx vy vz d_csph_rho d_csph_e{extra} "
+           "modify sort id format float %.17g\n")
+
+
+def load_3d(path, solid):
+    d = np.loadtxt(path, skiprows=9)
+    out = {"x": d[:, 1:4], "v": d[:, 4:7], "rho": d[:, 7], "e": d[:, 8]}
+    if solid:
+        out.update(s=d[:, 9], damage=d[:, 10])
+    return out
+
+
+def rel_3d(a, b, box=5.0):
+    """rel() with the 3-D periodic box"""
+    out = 0.0
+    for k in a:
+        d = a[k] - b[k]
+        if k == "x":
+            d -= box * np.round(d / box)
+        scale = np.max(np.abs(a[k]))
+        out = max(out, float(np.max(np.abs(d)) / scale) if scale else float(np.max(np.abs(d))))
+    return out
+
+
+def data_lines(path):
+    """the lines of the fix sections of a data file (after the Velocities section)"""
+    text = path.read_text()
+    return [l for l in text.split("Velocities")[1].splitlines() if l.strip()]
+
+
+@pytest.mark.parametrize("kind", sorted(DECKS_3D))
+def test_data_file_continues_a_3d_run(run, tmp_path, kind):
+    """run N; write_data; (new LAMMPS) read_data; run N equals run 2N, as a restart does: the
+    data file has the state, the evaluation state of the last step and the hub's csph/state
+    line (the continuation hash, the next dt); every line fits read_data's 254 characters
+    (read_data.cpp MAXLINE). The solid brings its stress, plastic strain and damage back."""
+    deck = DECKS_3D[kind]
+    solid = kind == "solid"
+    dump = lambda name: DUMP_3D.format(name=name, extra=" d2_csph_S[1] d_csph_damage" * solid)
+    first3 = DECK_3D.format(eos=deck["eos"], models=deck["models"], atoms=deck["atoms"])
+    one = run(first3 + f"run {2 * N}\n" + dump("one.dump"), cwd=tmp_path,
+              log="log.one")
+    check_ok(one)
+    wrote = run(first3 + f"run {N}\nwrite_data moved.data\n" + dump("mid.dump"),
+                cwd=tmp_path, log="log.w")
     check_ok(wrote)
-    lines = (tmp_path / "moved.data").read_text().split("hub_CSPH_STATE")[1].splitlines()[2:]
-    assert max(len(l) for l in lines if l.strip()) > 256
-    back = run(DECK_3D.format(atoms="read_data moved.data add merge fix hub_CSPH_STATE NULL "
-                                    "hub_CSPH_STATE") + "run 0\n", cwd=tmp_path)
-    if not back.ok:
-        out = back.stdout + back.stderr
-        assert "Incorrect format in hub_CSPH_STATE section of data file" in out, out[-1500:]
-        pytest.xfail("read_data reads at most 256 characters of a line")
+    lines = data_lines(tmp_path / "moved.data")
+    assert max(len(l) for l in lines) <= 254
+    back = run(DECK_3D.format(eos=deck["eos"], models=deck["models"],
+                              atoms=f"read_data moved.data add merge {deck['read']}")
+               + f"run {N}\n" + dump("back.dump"), cwd=tmp_path, log="log.b")
+    check_ok(back)
+    assert "state changed" not in back.stdout
+    a = load_3d(tmp_path / "one.dump", solid)
+    d = rel_3d(a, load_3d(tmp_path / "back.dump", solid))
+    moved = rel_3d(a, load_3d(tmp_path / "mid.dump", solid))
+    print(f"\n[data file | 3-D {kind}] {d:.2e} (moved {moved:.2e})")
+    assert d <= TOL
+    assert moved > 1e6 * TOL
+    if solid:    # the models' fields are live: stress, and damage on some atoms
+        assert np.max(np.abs(a["s"])) > 1e-3 and 0 < np.count_nonzero(a["damage"]) < len(a["s"])
