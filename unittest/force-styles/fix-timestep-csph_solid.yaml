@@ -23,8 +23,7 @@ pre_commands: ! |
   # per-atom masses), which equal run 8. Adaptive dt (the longitudinal sound speed of the solid).
   # run_style verlet: fix csph refuses run_style respa (all CSPH forces act on one time step),
   # so the harness r-RESPA checks repeat the Verlet run here; the refusal is tested in pytest.
-  # No pair harness YAML for the solid: its data-file check cannot read the solid's fields back
-  # (read_data of the pinned LAMMPS takes lines of at most 256 characters; see in.csph).
+  # The pair harness YAML of the solid (atomic-pair-csph_solid.yaml) checks the data file.
   variable hub index test
   variable solid index yes
   variable eos1 index 'mie/gruneisen 1.0 1.5 1.4 1.5'
