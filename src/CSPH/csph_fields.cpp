@@ -154,3 +154,18 @@ bool DataSections::read(const char *keyword, int n, char *buf, tagint id_offset)
   }
   return true;
 }
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHFields::set_data_sections(const std::vector<FieldSpec> &made)
+{
+  data.set(id, made);
+  wd_section = data.count();
+}
+
+void FixCSPHFields::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
+{
+  if (!data.read(keyword, n, buf, id_offset))
+    error->all(FLERR, "Fix {} {} has no data file section {} (its sections:{})", style, id,
+               keyword, data.read_data_keywords(id));
+}

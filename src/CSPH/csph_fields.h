@@ -13,6 +13,7 @@
 #define LMP_CSPH_FIELDS_H
 
 #include "csph_submodel.h"
+#include "fix.h"
 #include "pointers.h"
 
 #include <cstdio>
@@ -30,7 +31,7 @@ namespace CSPH {
   // the order of the fields, those with FieldSpec::section S; a line is the atom ID and at
   // most MAXVALUES values written exactly and shortest ("{}" of fmt, at most 24 characters):
   // read_data (read_data.cpp MAXLINE 256, utils::fgets_trunc) reads at most 254 characters
-  // of a line and drops the rest. The fix forwards its write_data_section_*() and
+  // of a line and drops the rest. FixCSPHFields forwards the fix's write_data_section_*() and
   // read_data_section() to these; read_data reads them with "fix <fix ID> NULL <section>"
   class DataSections : protected Pointers {
    public:
@@ -56,6 +57,30 @@ namespace CSPH {
   };
 
 }    // namespace CSPH
+
+// a CSPH fix that makes per-atom fields (fix csph, the models' fixes): write_data writes the
+// sections of those of its fields that are state, read_data reads them
+class FixCSPHFields : public Fix {
+ public:
+  FixCSPHFields(class LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg), data(lmp) {}
+  void write_data_section_size(int m, int &nx, int &ny) override { data.size(m, nx, ny); }
+  void write_data_section_pack(int m, double **buf) override { data.pack(m, buf); }
+  void write_data_section_keyword(int m, FILE *fp) override { data.keyword(m, fp); }
+  void write_data_section(int m, FILE *fp, int n, double **buf, int) override
+  {
+    data.write(m, fp, n, buf);
+  }
+  void read_data_section(char *keyword, int n, char *buf, tagint id_offset) override;
+  bigint read_data_skip_lines(char *) override { return -1; }    // a line per atom
+
+ protected:
+  // the fields this fix made (CSPH::add_fields): their sections
+  void set_data_sections(const std::vector<CSPH::FieldSpec> &made);
+
+ private:
+  CSPH::DataSections data;
+};
+
 }    // namespace LAMMPS_NS
 
 #endif

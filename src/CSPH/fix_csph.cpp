@@ -62,7 +62,7 @@ static const std::vector<CSPH::FieldSpec> &hub_fields()
 }
 
 FixCSPH::FixCSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), id_state(nullptr), data(lmp), summation_pending(false), summation_deficient(false),
+    FixCSPHFields(lmp, narg, arg), id_state(nullptr), summation_pending(false), summation_deficient(false),
     nmax_fpair(0), fpair(nullptr), strength_flag(false), is(-1), ise(-1), ids(-1), ivg(-1), ivge(-1), iepsp(-1),
     iepsdot(-1), iyld(-1), idmg(-1), ibrk(-1), ibulke(-1), ibulk(-1), idnl(-1), idde(-1), dt_first(0.0), dt_pending(false),
     setup_mode(SETUP_NONE), have_state(false), state_hash(0), dt_next(0.0)
@@ -152,9 +152,8 @@ void FixCSPH::post_constructor()
   for (const auto &f : hub_fields())
     if (atom->find_custom(f.name.c_str(), flag, cols) >= 0)
       error->all(FLERR, "Fix csph: a per-atom property {} exists already", f.name);
-  data.set(id, CSPH::add_fields(lmp, id_state, hub_fields()));
+  set_data_sections(CSPH::add_fields(lmp, id_state, hub_fields()));
   wd_header = 1;
-  wd_section = data.count();
 
   irho = atom->find_custom("csph_rho", flag, cols);
   ie = atom->find_custom("csph_e", flag, cols);
@@ -891,13 +890,6 @@ void FixCSPH::read_data_header(char *line)
     error->all(FLERR, "Fix csph: invalid csph/state line in the data file: {} ({})",
                utils::trim(line), e.what());
   }
-}
-
-void FixCSPH::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
-{
-  if (!data.read(keyword, n, buf, id_offset))
-    error->all(FLERR, "Fix csph {} has no data file section {} (its sections:{})", id, keyword,
-               data.read_data_keywords(id));
 }
 
 /* ---------------------------------------------------------------------- */

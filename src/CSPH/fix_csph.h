@@ -17,7 +17,6 @@ FixStyle(csph,FixCSPH);
 #include "csph_fields.h"
 #include "csph_material.h"
 #include "csph_smoothing.h"
-#include "fix.h"
 
 #include <cstdint>
 #include <string>
@@ -29,7 +28,7 @@ namespace LAMMPS_NS {
 // rho, e, calls the EOS, chooses the time step and sends the state the pair style needs to
 // ghosts. The pair style and the computes call the hub, never the other way (the smoothing-
 // length rule the time step needs is handed to the hub by the pair style: csph_smoothing.h)
-class FixCSPH : public Fix {
+class FixCSPH : public FixCSPHFields {
  public:
   FixCSPH(class LAMMPS *, int, char **);
   ~FixCSPH() override;
@@ -47,19 +46,10 @@ class FixCSPH : public Fix {
   void reset_dt() override {}
   void write_restart(FILE *) override;
   void restart(char *) override;
-  // data files: a header line with what restart() reads ("... csph/state") and the sections
-  // of the hub's fields (csph_fields.h DataSections)
+  // data files: a header line with what restart() reads ("... csph/state"); the sections of
+  // the hub's fields: FixCSPHFields
   void write_data_header(FILE *, int) override;
   void read_data_header(char *) override;
-  void write_data_section_size(int m, int &nx, int &ny) override { data.size(m, nx, ny); }
-  void write_data_section_pack(int m, double **buf) override { data.pack(m, buf); }
-  void write_data_section_keyword(int m, FILE *fp) override { data.keyword(m, fp); }
-  void write_data_section(int m, FILE *fp, int n, double **buf, int) override
-  {
-    data.write(m, fp, n, buf);
-  }
-  void read_data_section(char *keyword, int n, char *buf, tagint id_offset) override;
-  bigint read_data_skip_lines(char *) override { return -1; }    // a line per atom
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
@@ -128,7 +118,6 @@ class FixCSPH : public Fix {
 
  private:
   char *id_state;    // internal fix property/atom
-  CSPH::DataSections data;
   int irho, ie, ip, ic, idrho, ide, iacc, iepred, irhoe, ive;
   double cfl, fcfl, vcfl, dtmax, dtmin, dt_collapse;
   bool adaptive, summation_flag, energy_flag, riemann_density;

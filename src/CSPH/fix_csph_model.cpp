@@ -23,7 +23,7 @@
 using namespace LAMMPS_NS;
 
 FixCSPHModel::FixCSPHModel(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), data(lmp), offset(4), nargs(narg)
+    FixCSPHFields(lmp, narg, arg), offset(4), nargs(narg)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, std::string("fix ") + style, error);
   if (!atom->ntypes) error->all(FLERR, "Fix {} requires atom types to be defined", style);
@@ -83,15 +83,7 @@ void FixCSPHModel::post_constructor()
   const auto made = CSPH::add_fields(lmp, fid, fields);
   if (made.empty()) return;
   id_fields = fid;
-  data.set(id, made);
-  wd_section = data.count();
-}
-
-void FixCSPHModel::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
-{
-  if (!data.read(keyword, n, buf, id_offset))
-    error->all(FLERR, "Fix {} {} has no data file section {} (its sections:{})", style, id,
-               keyword, data.read_data_keywords(id));
+  set_data_sections(made);
 }
 
 /* ----------------------------------------------------------------------

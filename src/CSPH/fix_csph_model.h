@@ -17,7 +17,6 @@
 
 #include "csph_fields.h"
 #include "csph_submodel.h"
-#include "fix.h"
 
 #include <memory>
 #include <string>
@@ -25,23 +24,12 @@
 
 namespace LAMMPS_NS {
 
-class FixCSPHModel : public Fix {
+class FixCSPHModel : public FixCSPHFields {
  public:
   FixCSPHModel(class LAMMPS *, int, char **);
   ~FixCSPHModel() override;
   void post_constructor() override;
   int setmask() override { return 0; }    // passive: fix csph calls the model
-  // data files: the sections of the model's fields (csph_fields.h DataSections)
-  void write_data_section_size(int m, int &nx, int &ny) override { data.size(m, nx, ny); }
-  void write_data_section_pack(int m, double **buf) override { data.pack(m, buf); }
-  void write_data_section_keyword(int m, FILE *fp) override { data.keyword(m, fp); }
-  void write_data_section(int m, FILE *fp, int n, double **buf, int) override
-  {
-    data.write(m, fp, n, buf);
-  }
-  void read_data_section(char *keyword, int n, char *buf, tagint id_offset) override;
-  bigint read_data_skip_lines(char *) override { return -1; }    // a line per atom
-  CSPH::DataSections data;
 
   int tlo, thi;          // atom types the model applies to
   std::string source;    // "command line" or "file entry"
