@@ -189,6 +189,30 @@ def test_data_file_continues_a_2d_run(run, tmp_path, hub, pair):
     assert d <= TOL
 
 
+def test_data_file_of_the_old_format_is_read(run, tmp_path):
+    """a data file of the format before the hub wrote its own sections (one section
+    hub_CSPH_STATE of the internal fix property/atom: rho e p c drho de epred rho_eval acc[3]
+    v_eval[3], no csph/state line) is read as before with fix hub_CSPH_STATE NULL
+    hub_CSPH_STATE; the run starts afresh from it"""
+    wrote = run(first(*CASES[1]) + f"run {N}\nwrite_data new.data\n", cwd=tmp_path, log="log.w")
+    check_ok(wrote)
+    head, hydro = (tmp_path / "new.data").read_text().split("hub_CSPH_HYDRO")
+    head = "\n".join(l for l in head.splitlines() if "csph/state" not in l)
+    rows = [l.split() for l in hydro.splitlines()[1:] if l.strip()]
+    old = [" ".join([r[0], r[1], r[2], "0", "0", "0", "0", r[3], r[4], "0", "0", "0"] + r[5:8])
+           for r in rows]
+    (tmp_path / "old.data").write_text(head + "\nhub_CSPH_STATE\n\n" + "\n".join(old) + "\n")
+    back = run(BOX + SETUP.format(hub=CASES[1][0])
+               + "read_data old.data add merge fix hub_CSPH_STATE NULL hub_CSPH_STATE\n"
+               + DUMP.format(name="old.dump") + PAIR.format(pair=CASES[1][1]) + "run 2\n",
+               cwd=tmp_path, log="log.old")
+    check_ok(back)
+    got = load(tmp_path / "old.dump")
+    want = np.array([[float(v) for v in r[:3]] for r in rows])
+    want = want[np.argsort(want[:, 0])]
+    assert np.array_equal(got["rho"], want[:, 1]) and np.array_equal(got["e"], want[:, 2])
+
+
 @pytest.mark.parametrize("hub,pair", [CASES[1], CASES[2]])
 def test_restart_written_during_a_run_continues(run, tmp_path, hub, pair):
     """restart N (files written inside a run) continues from that step like write_restart."""
