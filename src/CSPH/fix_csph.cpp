@@ -870,11 +870,9 @@ void FixCSPH::restart(char *buf)
 
 void FixCSPH::write_data_header(FILE *fp, int)
 {
-  const bool now = update->whichflag != 0;
-  const uint64_t hash = now ? hash_state() : state_hash;
-  const double dt = now ? (dt_pending ? 0.0 : update->dt) : dt_next;
-  if (comm->me == 0)
-    fmt::print(fp, "{} {} {} {} csph/state\n", (now || have_state) ? 1 : 0, hash, dt, dt_first);
+  // proc 0 only (write_data.cpp header()): no hash of the current state (a collective), the
+  // one of the last run's end (post_run, also before the commands of "run N every M")
+  fmt::print(fp, "{} {} {} {} csph/state\n", have_state ? 1 : 0, state_hash, dt_next, dt_first);
 }
 
 void FixCSPH::read_data_header(char *line)

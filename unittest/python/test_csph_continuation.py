@@ -171,11 +171,14 @@ def test_change_between_runs_is_a_new_start(run, tmp_path, hub, pair, change):
 @pytest.mark.parametrize("hub,pair", [CASES[1], CASES[2]])
 def test_data_file_continues_a_2d_run(run, tmp_path, hub, pair):
     """run N; write_data; (new LAMMPS) read_data; run N equals run 2N (2-D, adaptive dt, order
-    2 and density summation)"""
-    one = run(first(hub, pair) + f"run {2 * N}\n" + DUMP.format(name="one.dump"), cwd=tmp_path,
-              log="log.one")
+    2 and density summation); written on 2 ranks by a command of run every (proc 0 writes the
+    header, inside the run), read on 1 (the uninterrupted run on 2 ranks as well: create_atoms
+    numbers the atoms per rank)"""
+    one = run(first(hub, pair) + f"run {2 * N}\n" + DUMP.format(name="one.dump"), nprocs=2,
+              cwd=tmp_path, log="log.one")
     check_ok(one)
-    wrote = run(first(hub, pair) + f"run {N}\nwrite_data c.data\n", cwd=tmp_path, log="log.w")
+    wrote = run(first(hub, pair) + f'run {N} every {N} "write_data c.data"\n', nprocs=2,
+                cwd=tmp_path, log="log.w", timeout=60)
     check_ok(wrote)
     # write_data writes the masses with 16 digits (write_data.cpp), 0.1^2 needs 17: the mass
     # command after read_data gives the run's mass back (else the hub starts afresh)
