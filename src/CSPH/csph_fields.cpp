@@ -54,10 +54,13 @@ void DataSections::set(const std::string &fixid, const std::vector<FieldSpec> &m
   }
 }
 
-std::string DataSections::read_data_keywords(const std::string &fixid) const
+std::string DataSections::read_data_keywords(const std::string &fixid, const char *header) const
 {
   std::string out;
-  for (const auto &s : sections) out += fmt::format(" fix {} NULL {}", fixid, s.name);
+  for (const auto &s : sections) {
+    out += fmt::format(" fix {} {} {}", fixid, header, s.name);
+    header = "NULL";
+  }
   return out;
 }
 

@@ -39,8 +39,9 @@ namespace CSPH {
     DataSections(LAMMPS *lmp) : Pointers(lmp) {}
     void set(const std::string &fixid, const std::vector<FieldSpec> &made);
     int count() const { return (int) sections.size(); }
-    // "fix ID NULL name" for each section, for the log and errors
-    std::string read_data_keywords(const std::string &fixid) const;
+    // " fix ID NULL <section>" for each section (header instead of NULL for the first), for
+    // the log and errors
+    std::string read_data_keywords(const std::string &fixid, const char *header = "NULL") const;
     void size(int m, int &nx, int &ny) const;
     void pack(int m, double **buf) const;
     void keyword(int m, FILE *fp) const;
@@ -72,6 +73,10 @@ class FixCSPHFields : public Fix {
   }
   void read_data_section(char *keyword, int n, char *buf, tagint id_offset) override;
   bigint read_data_skip_lines(char *) override { return -1; }    // a line per atom
+  std::string read_data_keywords(const char *header = "NULL") const
+  {
+    return data.read_data_keywords(id, header);
+  }
 
  protected:
   // the fields this fix made (CSPH::add_fields): their sections

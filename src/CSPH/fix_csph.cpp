@@ -873,6 +873,14 @@ void FixCSPH::write_data_header(FILE *fp, int)
   // proc 0 only (write_data.cpp header()): no hash of the current state (a collective), the
   // one of the last run's end (post_run, also before the commands of "run N every M")
   fmt::print(fp, "{} {} {} {} csph/state\n", have_state ? 1 : 0, state_hash, dt_next, dt_first);
+  std::string keywords = read_data_keywords("csph/state");
+  // modify->fix, not get_fix_list(): that refills the vector header() is iterating
+  for (int k = 0; k < modify->nfix; k++) {
+    auto *f = dynamic_cast<FixCSPHFields *>(modify->fix[k]);
+    if (f && f != this) keywords += f->read_data_keywords();
+  }
+  utils::logmesg(lmp, "Fix csph: read this data file (after the CSPH fixes) with read_data FILE "
+                      "add merge{}\n", keywords);
 }
 
 void FixCSPH::read_data_header(char *line)

@@ -321,6 +321,8 @@ def test_data_file_continues_a_3d_run(run, tmp_path, kind):
     check_ok(wrote)
     lines = data_lines(tmp_path / "moved.data")
     assert max(len(l) for l in lines) <= 254
+    # the log names the keywords that read the file back
+    assert f"read_data FILE add merge {deck['read']}\n" in wrote.stdout
     back = run(DECK_3D.format(eos=deck["eos"], models=deck["models"],
                               atoms=f"read_data moved.data add merge {deck['read']}")
                + f"run {N}\n" + dump("back.dump"), cwd=tmp_path, log="log.b")
