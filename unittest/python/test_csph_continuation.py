@@ -2,7 +2,10 @@
 + (new LAMMPS) read_restart + N steps give the same trajectory to round-off, with fixed and
 adaptive dt, order 1 and 2, continuity and summation density, on 1 and 2 ranks.  A change of
 the state between runs (velocity, set) is taken as a new start at that state: it equals a
-first run from a data file of that state.
+first run from a data file of that state.  N steps + write_data + (new LAMMPS) read_data + N
+steps equal 2N steps too (3-D gas, 3-D solid with strength and damage, 2-D gas): the data file
+has the state, the evaluation state and the hub's csph/state line, in lines that read_data
+reads (at most 254 characters).
 
 The relative differences (max |a - b| / max |a| per quantity) are printed (pytest -s)."""
 import numpy as np
