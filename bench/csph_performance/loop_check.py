@@ -81,7 +81,9 @@ def deck(dim, order, lim, solver, dens, extra):
         f"pair_style csph kernel {ker} solver {solver} order {order}"
         + (f" limiter {lim}" if lim else "") + (" h adaptive 1.3" if extra == "hadapt" else "")
         + (f" wall xlo 0.0 wall xhi {n}.0" if extra == "wall" else "")
-        + (" correction kernel" if extra == "kgc" else ""),
+        # every variant names its correction (the default at order 2 is kernel): the reference
+        # keeps the uncorrected loops apart from the corrected ones
+        + (" correction kernel" if extra == "kgc" else " correction none" if order == 2 else ""),
         "fix refl all wall/reflect xlo EDGE xhi EDGE" if extra == "wall" else "",
         "pair_coeff 1 1 1.2", "pair_coeff 2 2 1.0", "pair_coeff 1 2 1.1",
         "neighbor 0.4 bin", "compute tot all csph/totals", "thermo_style custom step c_tot[*]",

@@ -44,6 +44,8 @@ METHODS = {  # name: (solver, order, limiter, density)
     "csph-o2-acoustic-minmod-cont": ("acoustic", 2, "minmod", "continuity"),
     "csph-o2-hllc-vanleer": ("hllc", 2, "vanleer", "summation"),
     "csph-o2-hllc-vanleer-cont": ("hllc", 2, "vanleer", "continuity"),
+    # the package default: the same with the kernel correction (the rows above are uncorrected)
+    "csph-o2-hllc-vanleer-cont-kgc": ("hllc", 2, "vanleer", "continuity"),
 }
 
 
@@ -71,7 +73,9 @@ def gas_input(meth, dim, n, support, steps):
         out += [f"fix hub all csph adaptive no density {dens}\n", "fix eos all csph/eos 1 ideal/gas 1.4\n",
                 "set type 1 d_csph_rho 1.0\nset type 1 d_csph_e 2.5\n",
                 f"pair_style csph kernel wendland/c2 solver {solver} order {order}"
-                + (f" limiter {lim}" if lim else "") + "\n",
+                + (f" limiter {lim}" if lim else "")
+                + (" correction " + ("kernel" if meth.endswith("-kgc") else "none")
+                   if order == 2 else "") + "\n",
                 f"pair_coeff * * {support / 2.0}\n"]
     out += [f"neighbor {0.25 * support} bin\nneigh_modify every 1 delay 0 check yes\n",
             "timestep 0.05\nthermo 1000\n", f"run 5\nrun {steps}\n"]

@@ -1,7 +1,8 @@
 #!/usr/bin/env python
 """Error against run time of CSPH's default setting and LAMMPS's SPH package on the Riemann
-problems as 2-D strips of 10 rows (python/csph_vd3/cases/strips.py: same particles, same
-geometry, same error definitions for both; each method at its recommended smoothing).
+problems as 2-D strips of 10 rows (python/csph_vd3/cases/strips.py) and on a smooth isentropic
+wave in a periodic strip (python/csph_vd3/cases/smooth.py): same particles, same geometry,
+same error definitions for both; each method at its recommended smoothing.
 
     build/venv/bin/python bench/csph_verification/strips.py                 # all cases, 4 resolutions
     build/venv/bin/python bench/csph_verification/strips.py --cases sod blast_left --res 100 200
@@ -20,13 +21,14 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "python"))
-from csph_vd3.cases import RunError, strips  # noqa: E402
+from csph_vd3.cases import RunError, smooth, strips  # noqa: E402
 
-CASES = ["sod", "123", "blast_left", "collision"]
+# the Riemann problems of cases/strips.py and the smooth isentropic wave of cases/smooth.py
+CASES = ["sod", "123", "blast_left", "collision", "simple_wave"]
 METHODS = ["csph", "lammps-sph"]
-# method names of the table: extra pair_style options of a CSPH variant ("csph-kernel": the
-# default with the kernel correction of pair_style csph)
-VARIANTS = {"csph-kernel": ("csph", "correction kernel")}
+# method names of the table: extra pair_style options of a CSPH variant ("csph-none": the
+# default without the kernel correction of pair_style csph)
+VARIANTS = {"csph-none": ("csph", "correction none"), "csph-kernel": ("csph", "correction kernel")}
 
 
 def order(rows, key):
@@ -51,8 +53,13 @@ def main():
             for res in args.res:
                 try:
                     base, opts = VARIANTS.get(meth, (meth, ""))
-                    m = strips.run(case, base, res, rows=args.rows, lattice=args.lattice,
-                                   options=opts)
+                    if case == "simple_wave":
+                        if args.lattice != "sq":
+                            continue    # the wave's particles are placed by its own rule
+                        m = smooth.run(base, res, rows=args.rows, options=opts)
+                    else:
+                        m = strips.run(case, base, res, rows=args.rows, lattice=args.lattice,
+                                       options=opts)
                     row = {"case": case, "method": meth, "resolution": res,
                            "particles": m.particles, "steps": m.steps, "wall_s": m.wall,
                            "L1_rho": m.l1["rho"], "L1_rho_part": m.l1["rho_part"],
@@ -68,8 +75,9 @@ def main():
     lines = [f"# Riemann strips, {args.rows} rows, {args.lattice} lattice: CSPH default vs LAMMPS SPH",
              "", "Regenerate: `build/venv/bin/python bench/csph_verification/strips.py"
              + (f" --lattice {args.lattice}" if args.lattice != "sq" else "") + "`.",
-             "L1(rho) on the case window less 5 % at each end; vol = volume-weighted, part = "
-             "particle-weighted; wall = LAMMPS loop time (s, serial, one run of the table).", ""]
+             "L1(rho) on the case window less 5 % at each end (simple_wave: the whole period); "
+             "vol = volume-weighted, part = particle-weighted; wall = LAMMPS loop time (s, "
+             "serial, one run of the table).", ""]
     for case in args.cases:
         lines += [f"## {case}", "",
                   "| method | per unit | particles | steps | wall s | L1 rho vol | L1 rho part | L1 u | L1 p |",

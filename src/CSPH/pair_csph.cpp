@@ -125,7 +125,7 @@ void PairCSPH::settings(int narg, char **arg)
   hmin = HMIN_DEFAULT;
   hmax = HMAX_DEFAULT;
   art_eps = ART_EPS_DEFAULT;
-  correct_kernel = false;
+  correct_kernel = true;    // the default at order 2 (fluids); order 1 has no gradient pass
   correction_given = false;
   int iarg = 0;
   while (iarg < narg) {

@@ -24,7 +24,7 @@ post_commands: ! |
   if "$(!is_defined(fix,hub))" then "fix hub all csph ${hub_args}" "fix eos1 all csph/eos 1 ${eos1}" "fix eos2 all csph/eos 2 ${eos2}"
 input_file: in.csph
 pair_style: csph kernel wendland/c4 solver hllc order 2 limiter vanleer h adaptive
-  1.3 hmin 0.5 hmax 1
+  1.3 hmin 0.5 hmax 1 correction none
 pair_coeff: ! |
   1 1 1.8
   2*5 2*5 2.0

@@ -27,7 +27,7 @@ pre_commands: ! |
 post_commands: ! |
   if "$(!is_defined(fix,hub))" then "fix hub all csph ${hub_args}" "fix eos1 all csph/eos 1 ${eos1}" "fix eos2 all csph/eos 2 ${eos2}"
 input_file: in.csph
-pair_style: csph kernel cubic solver impedance order 2 limiter minmod
+pair_style: csph kernel cubic solver impedance order 2 limiter minmod correction none
 pair_coeff: ! |
   * * 1.6
 extract: ! ""

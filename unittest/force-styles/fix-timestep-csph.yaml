@@ -24,7 +24,7 @@ pre_commands: ! |
   variable hub_args index 'adaptive no'
 post_commands: ! |
   run_style verlet
-  pair_style csph
+  pair_style csph correction none
   pair_coeff * * 1.6
   if "$(!is_defined(fix,test))" then "fix test all csph ${hub_args}" "fix eos1 all csph/eos 1 ${eos1}" "fix eos2 all csph/eos 2 ${eos2}"
 input_file: in.csph

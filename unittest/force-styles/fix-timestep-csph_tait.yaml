@@ -26,7 +26,7 @@ pre_commands: ! |
   variable eos2 index 'tait 1.1 1.0 7.15 p0 0.1'
 post_commands: ! |
   run_style verlet
-  pair_style csph solver impedance
+  pair_style csph solver impedance correction none
   pair_coeff * * 1.6
   if "$(!is_defined(fix,test))" then "fix test all csph ${hub_args}" "fix eos1 all csph/eos 1 ${eos1}" "fix eos2 all csph/eos 2 ${eos2}"
 input_file: in.csph

@@ -271,15 +271,16 @@ def test_csph_mirror_wall_particle_beyond_plane(run):
     assert min(r["v_x1"] for r in rows) > -0.5 * 4e-5    # stopped within 0.3 dx more
 
 
-def _reflection(run, tmp_path, nprocs, newton, adaptive):
+def _reflection(run, tmp_path, nprocs, newton, adaptive, correction="none"):
     """Gas (1, -1, 1) onto a mirror wall at x = 0 with a free end at x = 1, to t = 1 (the shock
     reflected from the wall, the free end expanding into vacuum); the final state ordered by the
     initial positions (create_atoms numbers atoms differently on different rank counts)."""
-    folder = tmp_path / f"np{nprocs}_{newton}_{adaptive}"
+    folder = tmp_path / f"np{nprocs}_{newton}_{adaptive}_{correction}"
     folder.mkdir()
     text = WALL_GAS.format(wall="fix w all wall/reflect xlo EDGE" +
                            ("" if adaptive else "\ntimestep 0.002")).replace(
-        "pair_style csph solver hllc order 1 h adaptive 1.6", "pair_style csph wall xlo 0.0").replace(
+        "pair_style csph solver hllc order 1 h adaptive 1.6",
+        f"pair_style csph correction {correction} wall xlo 0.0").replace(
         "boundary f p p", "boundary fs p p").replace(
         "fix hub all csph", "fix hub all csph" + ("" if adaptive else " adaptive no")).replace(
         "fix eos all csph/eos 1 ideal/gas 1.4", "fix eos all csph/eos 1 ideal/gas 1.4\n"
@@ -304,7 +305,11 @@ def test_csph_mirror_wall_rank_dependence_is_round_off(run, tmp_path):
     then agrees to 3e-14 on every rank count and newton setting. With the adaptive step the
     global dt follows the relative speeds of those free-end particles, so the wall region is
     integrated with another step sequence and differs by its time-discretisation error (P:
-    2.4e-3 newton off, 8.7e-4 on 4 ranks, 3.9e-4 on 2): round-off growth, not a defect."""
+    2.4e-3 newton off, 8.7e-4 on 4 ranks, 3.9e-4 on 2): round-off growth, not a defect.
+    Measured with correction none; the kernel correction (the default) amplifies round-off in
+    the shocked gas at rest next to the wall further (the lattice mode of a lattice at rest under
+    pressure, doc/pair_csph.rst): with a fixed step 4 ranks differ from 1 by 1.1e-6 there (bound
+    1e-4), still far below the time-discretisation error."""
     for adaptive in (False, True):
         ref = _reflection(run, tmp_path, 1, "on", adaptive)
         wall = ref[:, 1] < 0.5
@@ -324,6 +329,14 @@ def test_csph_mirror_wall_rank_dependence_is_round_off(run, tmp_path):
         else:
             ranks, newton_off = diff[(4, "on")][0], diff[(1, "off")][0]
             assert ranks < 10.0 * newton_off + 1e-12, diff
+    ref = _reflection(run, tmp_path, 1, "on", False, "kernel")
+    other = _reflection(run, tmp_path, 4, "on", False, "kernel")
+    wall = ref[:, 1] < 0.5
+    d = np.abs(other[:, 1:] - ref[:, 1:]) / np.abs(ref[:, 1:]).max(axis=0)
+    print("correction kernel, fixed step: wall region 4 vs 1 ranks", d[wall].max())
+    assert d[wall].max() < 1e-4
+
+
 
 
 

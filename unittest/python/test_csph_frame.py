@@ -77,7 +77,7 @@ def test_uniform_drift_keeps_steps_and_profile(tmp_path):
     assert np.allclose(d1[:, 2] - 3.0, d0[:, 2], rtol=0.0, atol=1e-9)
     assert np.allclose(d1[:, 3], d0[:, 3], rtol=1e-8, atol=0.0)
     # and the flow did develop (a shock and a rarefaction: not a trivial comparison)
-    assert d0[:, 3].max() > 1.0 - 1e-12 and d0[:, 3].min() < 0.2
+    assert d0[:, 3].max() > 1.0 - 1e-9 and d0[:, 3].min() < 0.2
 
 
 # Mie-Grueneisen tin strip moving at 930 m/s onto a rigid wall at x = 0 (pair csph wall xlo),

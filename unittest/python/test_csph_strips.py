@@ -1,19 +1,24 @@
 """CSPH's default setting on Riemann problems as 2-D strips of 10 aligned rows (issue 13;
 python/csph_vd3/cases/strips.py; the full tables: bench/csph_verification/strips.py).
 
-Measured with the plugin of this commit (bounds are the measured value + 15 %, below the next
-coarser level's error, so that losing a level of accuracy fails):
+The default is the kernel-corrected pair force and slopes (pair_style csph correction kernel at
+order 2). Measured with the plugin of this commit (bounds are the measured value + 15 %, below
+the next coarser level's error, so that losing a level of accuracy fails):
 
 * Toro's left blast wave (a 6-fold compression in the shocked shell), L1(rho) particle-weighted
-  0.385 / 0.208 / 0.138 at 100 / 200 / 400 per unit, volume-weighted 0.118 / 0.068 / 0.049 —
-  before the fix (h shrinking with (m/rho)^(1/d), volume-form density rate) 0.62 / 0.75 at
-  100 / 200: the error grew with resolution;
-* Sod, L1(rho) particle-weighted 0.0169 / 0.0120 / 0.0092 at 100 / 200 / 400 per unit (LAMMPS
-  SPH with its cut-off of 4 spacings on the same particles: 0.0129 / 0.0103 / 0.0094);
-  on the hexagonal lattice 0.0081 at 200."""
+  0.361 / 0.190 at 100 / 200 per unit, volume-weighted 0.110 / 0.060 (correction none: 0.401 /
+  0.226; before h followed the particles and the density rate the positions, 0.62 / 0.75: the
+  error grew with resolution);
+* Sod, L1(rho) particle-weighted 0.0134 / 0.0080 at 100 / 200 per unit (correction none 0.0170 /
+  0.0124; LAMMPS SPH with its cut-off of 4 spacings on the same particles: 0.0129 / 0.0103);
+  on the hexagonal lattice 0.0072 at 200 (correction none 0.0085)."""
 import pytest
 
-from csph_vd3.cases import strips
+from csph_vd3.cases import smooth, strips
+
+NONE = "correction none"
+# Sod at 200 per unit on the hexagonal lattice: 0.0072 particle-weighted (correction none 0.0085)
+HEX_BOUND = 0.0083
 
 
 def test_blast_left_converges(tmp_path):
@@ -21,33 +26,15 @@ def test_blast_left_converges(tmp_path):
     fine = strips.run("blast_left", "csph", 200, cwd=tmp_path / "200")
     # the shocked shell reaches the Rankine-Hugoniot density (5.99) at both resolutions
     assert fine.extra["rho_max"] > 5.7, fine.extra
-    assert fine.l1["rho_part"] < 0.24 and coarse.l1["rho_part"] < 0.45, (coarse.l1, fine.l1)
+    assert fine.l1["rho_part"] < 0.22 and coarse.l1["rho_part"] < 0.42, (coarse.l1, fine.l1)
     # observed order >= 0.8 between 100 and 200 per unit, both L1 definitions
     assert fine.l1["rho_part"] < coarse.l1["rho_part"] / 2 ** 0.8, (coarse.l1, fine.l1)
     assert fine.l1["rho"] < coarse.l1["rho"] / 2 ** 0.7, (coarse.l1, fine.l1)
 
 
-def test_sod_default_and_hex(tmp_path):
-    sq = strips.run("sod", "csph", 200, cwd=tmp_path / "sq")
+def test_sod_on_the_hexagonal_lattice(tmp_path):
     hexa = strips.run("sod", "csph", 200, lattice="hex", cwd=tmp_path / "hex")
-    assert sq.l1["rho_part"] < 0.0138, sq.l1
-    assert hexa.l1["rho_part"] < 0.0095, hexa.l1
-
-
-@pytest.mark.xfail(strict=True, reason=(
-    "Sod at 200 per unit, 10-row square strip: CSPH default L1(rho) particle-weighted 0.0120 "
-    "against LAMMPS SPH's 0.0103 on the same particles (at 400: 0.0092 against 0.0094)"))
-def test_sod_below_lammps_sph_at_200(tmp_path):
-    ours = strips.run("sod", "csph", 200, cwd=tmp_path / "csph")
-    theirs = strips.run("sod", "lammps-sph", 200, cwd=tmp_path / "lammps")
-    assert ours.l1["rho_part"] <= theirs.l1["rho_part"], (ours.l1, theirs.l1)
-
-
-# The kernel correction (pair_style csph correction kernel, opt-in): the same strips with the
-# corrected pair force and slopes. Measured with the plugin of this commit: Sod L1(rho)
-# particle-weighted 0.0134 / 0.0080 / 0.0053 at 100 / 200 / 400 per unit (the default above
-# 0.0170 / 0.0124 / 0.0096), left blast wave 0.361 / 0.190 / 0.117 (0.401 / 0.226 / 0.168).
-KGC = "correction kernel"
+    assert hexa.l1["rho_part"] < HEX_BOUND, hexa.l1
 
 
 def _star_states(m):
@@ -60,17 +47,18 @@ def _star_states(m):
     return out
 
 
-def test_sod_contact_holds_one_pressure_with_the_correction(tmp_path):
+def test_sod_contact_holds_one_pressure_and_is_below_lammps_sph(tmp_path):
     """The two sides of the contact sample the kernel differently (the lattice stretched 2.35-fold
     along x on the left, compressed 2.1-fold on the right): without the kernel correction the
     contact keeps a pressure jump of 9 % and a velocity 1.8 % low at every resolution (the error
-    floor of the strips), with it the star states agree with the exact 0.3031 / 0.9275.  And the
-    corrected strip is below LAMMPS SPH on the same particles in both L1 definitions."""
-    run = strips.run("sod", "csph", 200, options=KGC, cwd=tmp_path / "kernel")
+    floor of the strips), with it (the default) the star states agree with the exact 0.3031 /
+    0.9275.  And the default is below LAMMPS SPH on the same particles in both L1 definitions."""
+    run = strips.run("sod", "csph", 200, cwd=tmp_path / "kernel")
     (pl, ul), (pr, ur) = _star_states(run)
     assert abs(pl / pr - 1.0) < 0.04, (pl, pr)
     assert abs(pr / 0.30313 - 1.0) < 0.01 and abs(ur / 0.92745 - 1.0) < 0.003, (pr, ur)
-    (ql, _), (qr, vr) = _star_states(strips.run("sod", "csph", 200, cwd=tmp_path / "none"))
+    (ql, _), (qr, vr) = _star_states(strips.run("sod", "csph", 200, options=NONE,
+                                                cwd=tmp_path / "none"))
     assert ql / qr - 1.0 > 0.07 and vr / 0.92745 - 1.0 < -0.01, (ql, qr, vr)
     assert run.l1["rho_part"] < 0.0092, run.l1
     theirs = strips.run("sod", "lammps-sph", 200, cwd=tmp_path / "lammps")
@@ -78,9 +66,27 @@ def test_sod_contact_holds_one_pressure_with_the_correction(tmp_path):
         run.l1, theirs.l1)
 
 
-def test_blast_left_converges_faster_with_the_correction(tmp_path):
-    coarse = strips.run("blast_left", "csph", 100, options=KGC, cwd=tmp_path / "100")
-    fine = strips.run("blast_left", "csph", 200, options=KGC, cwd=tmp_path / "200")
-    assert fine.extra["rho_max"] > 5.7, fine.extra
-    assert fine.l1["rho_part"] < 0.22 and coarse.l1["rho_part"] < 0.42, (coarse.l1, fine.l1)
-    assert fine.l1["rho_part"] < coarse.l1["rho_part"] / 2 ** 0.8, (coarse.l1, fine.l1)
+def _wave(tmp_path, method, res):
+    return smooth.run(method, res, cwd=tmp_path / f"{method}{res}")
+
+
+def test_simple_wave_velocity_converges_below_lammps_sph(tmp_path):
+    """The smooth isentropic simple wave (cases/smooth.py), 10 rows, t = 0.5 (shock at 1.12):
+    the velocity converges, L1(u) 3.1e-4 / 1.0e-4 at 100 / 200 per unit (order
+    1.6; correction none 2.1e-3 / 2.2e-3), below LAMMPS SPH's on the same particles (9.1e-3 at
+    200) in velocity and density."""
+    coarse, fine = _wave(tmp_path, "csph", 100), _wave(tmp_path, "csph", 200)
+    assert fine.l1["u"] < coarse.l1["u"] / 2 ** 1.4, (coarse.l1, fine.l1)
+    theirs = _wave(tmp_path, "lammps-sph", 200)
+    assert fine.l1["u"] < theirs.l1["u"] / 20 and fine.l1["rho"] < theirs.l1["rho"] / 4, (
+        fine.l1, theirs.l1)
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "the density of the smooth wave does not converge: L1(rho) 1.19e-3 / 1.07e-3 / 1.03e-3 at "
+    "100 / 200 / 400 per unit: the number-density rate is 1 % short of -rho div v on the "
+    "square lattice at h = 1.6 dx (tr N / (d n) = 0.99), whatever the resolution; the rates "
+    "that remove it fail strong shocks (bench/csph_verification/README.md)"))
+def test_simple_wave_density_converges(tmp_path):
+    coarse, fine = _wave(tmp_path, "csph", 100), _wave(tmp_path, "csph", 200)
+    assert fine.l1["rho"] < coarse.l1["rho"] / 2 ** 1.5, (coarse.l1, fine.l1)

@@ -42,7 +42,10 @@ VARIANTS = {
     # density continuity with per-particle h (forward comm of h and the gradients)
     "adaptive": ("", "h adaptive 1.6", "2.5"),
     # density summation: an extra forward comm of the summed density before the fluxes
-    "summation": ("density summation", "h fixed", "1.6"),
+    # (correction none: with the kernel correction, the default, the round-off of summing in
+    # another order grows to 1e-6 in the velocities by step 1000 on this hot blast, where the
+    # uncorrected loop keeps 1e-9; the adaptive variant above runs corrected)
+    "summation": ("density summation", "h fixed correction none", "1.6"),
 }
 
 THERMO = """thermo_style custom step time dt c_tot[2] c_tot[3] c_tot[5] c_tot[6] c_tot[7] atoms

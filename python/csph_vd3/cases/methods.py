@@ -143,6 +143,10 @@ class CSPH(Method):
     def physics(self, dx, support, dim):
         h = support * dx / self.kernel_radius
         order = f"order {self.order}" + (f" limiter {self.limiter}" if self.limiter else "")
+        if self.order == 2:
+            # the named variants were measured without the kernel correction (the package's
+            # default at order 2; csph-default runs it)
+            order += " correction none"
         hopt = " h fixed"
         if self.hadapt:
             # h_i = hadapt (m_i/rho_i)^(1/d) up to the pair_coeff h = hmax spacings, with no lower

@@ -36,7 +36,9 @@ CSPH_H = 1.6           # pair_coeff h in spacings (h at rest)
 LAMMPS_SUPPORT = 4.0   # LAMMPS SPH cut-off in spacings (examples/PACKAGES/sph/shock_tube)
 
 
-def _csph_lines(dx, options, fix_options):
+def csph_lines(dx, options, fix_options):
+    """The hub and pair lines of CSPH at the strips' setting (pair_coeff h = CSPH_H spacings,
+    adaptive step cfl 0.3) with extra pair_style and fix csph options."""
     return (f"fix hub all csph cfl 0.3 {fix_options}\n",
             f"pair_style csph {options}\npair_coeff * * {float(CSPH_H * dx)!r}\n"
             f"neighbor {float(0.5 * dx)!r} bin\nneigh_modify every 1 delay 0 check yes\n")
@@ -71,7 +73,7 @@ def input_text(case, method, resolution, rows=ROWS, lattice="sq", drift=0.0, opt
         meth = LammpsSPH()
         fixl, pairl = "", meth.physics(dx, LAMMPS_SUPPORT, 2)
     elif method == "csph":
-        fixl, pairl = _csph_lines(dx, options, fix_options)
+        fixl, pairl = csph_lines(dx, options, fix_options)
     else:
         raise ValueError(f"method {method!r}: csph or lammps-sph")
     out = [f"units lj\ndimension 2\natom_style {'sph' if lam else 'atomic'}\nboundary s p p\n",
