@@ -22,10 +22,10 @@ file(GLOB CSPH_STRENGTH_MODELS CONFIGURE_DEPENDS "${SRC}/CSPH/strength_*.cpp")  
 set(CSPH_UNIT_SOURCES "${SRC}/CSPH/csph_eos.cpp" ${CSPH_EOS_MODELS}      # make_eos, EOS models
     "${SRC}/CSPH/csph_strength.cpp" ${CSPH_STRENGTH_MODELS})            # make_strength, models
 set(CSPH_UNIT_INCLUDES "${SRC}/CSPH")                                # csph_riemann.h, csph_kernel.h
-set(VD3_UNIT_SOURCES "${SRC}/VD3/vd3_cells.cpp" "${SRC}/VD3/vd3_grid.cpp" "${SRC}/VD3/vd3_centroidal.cpp")
+set(VD3_UNIT_SOURCES "${SRC}/VD3/vd3_cells.cpp" "${SRC}/VD3/vd3_grid.cpp" "${SRC}/VD3/vd3_centroidal.cpp" "${SRC}/VD3/vd3_genset.cpp")
 set(VD3_UNIT_INCLUDES "${SRC}/VD3")
 set(UNIT_TESTS test_riemann.cpp test_kernel.cpp test_eos.cpp test_elastoplastic.cpp test_correction.cpp
-    test_vd3_cells.cpp test_vd3_grid.cpp test_vd3_centroidal.cpp)
+    test_vd3_cells.cpp test_vd3_grid.cpp test_vd3_centroidal.cpp test_vd3_genset.cpp)
 
 # the EOS parser uses LAMMPS's utils (utils::is_double): headers of the pinned source and
 # liblammps of its build, as the plugins (top CMakeLists.txt); the rest needs no LAMMPS
