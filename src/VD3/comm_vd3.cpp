@@ -7,6 +7,7 @@
 
 #include "comm_vd3.h"
 
+#include "vd3_genset.h"
 #include "vd3_sparse.h"
 
 #include "atom.h"
@@ -38,13 +39,16 @@ using namespace LAMMPS_NS;
 static constexpr int DELTA_PROCS = 16;
 static constexpr double SMALL = 1.0e-9;
 static constexpr int BUFEXTRA_ATOM = 1000;    // as BUFEXTRA of irregular.cpp
+static constexpr int NBIG = 64;               // generators a move may carry beyond delta
 
 /* ---------------------------------------------------------------------- */
 
 CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
     CommTiled(lmp, oldcomm), images(1), chamfer(1), zoneatoms(0), slab(-1), time_cells(0.0),
     nmigrated(0), nlinks(0), nexch_local(0), nexch_irregular(0), nexch_messages(0),
-    nexch_bytes(0), cells_mode(0), cells_valid(false), cutlinks(-1.0), nswap_vd3(0)
+    nexch_bytes(0), cells_mode(0), ngather(0), nowner_far(0), nround2(0), full(true),
+    heldradius(0.0), rhomax_last(0.0), wspread_last(0.0), cells_valid(false), cutlinks(-1.0),
+    nswap_vd3(0)
 {
   natoms_seen = -1;
   maxtag_seen = 0;
@@ -60,6 +64,8 @@ CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
   layout = Comm::LAYOUT_TILED;
   nswap = 0;
   irregular = new Irregular(lmp);
+  hid.resize(nprocs);
+  for (int i = 0; i < nprocs; i++) hid[i] = i;
   genfrac.assign(3 * nprocs, 0.5);
   wgt.assign(nprocs, 0.0);
 }
@@ -152,9 +158,237 @@ bool CommVD3::exact_images(double lo, double hi, double L)
 
 void CommVD3::set_generators(const std::vector<double> &frac, const std::vector<double> &w)
 {
+  hid.resize(nprocs);
+  for (int i = 0; i < nprocs; i++) hid[i] = i;
   genfrac = frac;
   wgt = w;
+  full = true;
   cutlinks = -1.0;    // links are stale: the next setup() rebuilds them
+}
+
+/* ----------------------------------------------------------------------
+   a generator's box fraction along k as the cells take it: wrapped where the box is periodic,
+   kept off the walls, in the mid-plane in 2-d and along the slab axis
+------------------------------------------------------------------------- */
+
+double CommVD3::wrap_frac(double f, int k) const
+{
+  if (vbox.periodic[k]) f -= std::floor(f);
+  else f = std::min(std::max(f, SMALL), 1.0 - SMALL);
+  if ((k == 2 && vbox.dimension == 2) || k == slab) f = 0.5;
+  return f;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int CommVD3::held_slot(int id) const
+{
+  auto it = std::lower_bound(hid.begin(), hid.end(), id);
+  return it != hid.end() && *it == id ? static_cast<int>(it - hid.begin()) : -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CommVD3::gather_generators(std::vector<double> &frac, std::vector<double> &w)
+{
+  const int s = held_slot(me);
+  double mine[4] = {genfrac[3 * s], genfrac[3 * s + 1], genfrac[3 * s + 2], wgt[s]};
+  std::vector<double> all(4 * nprocs);
+  MPI_Allgather(mine, 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, world);
+  frac.resize(3 * nprocs);
+  w.resize(nprocs);
+  for (int p = 0; p < nprocs; p++) {
+    for (int k = 0; k < 3; k++) frac[3 * p + k] = all[4 * p + k];
+    w[p] = all[4 * p + 3];
+  }
+  ngather++;
+}
+
+/* ----------------------------------------------------------------------
+   my new generator after a move; the held sets follow by VD3::gen_plan: round 1 (my new
+   generator to every rank of my held set), round 2 and the fixed-size record of the
+   generators that jumped where the set would shrink below what the cells need, a gather of
+   all only where the plan cannot carry the move (counted). Reductions: 3 maxima, and with
+   round 2 a count, a prefix count and the record of NBIG generators.
+------------------------------------------------------------------------- */
+
+void CommVD3::move_generator(const double *frac, double weight)
+{
+  const int home = held_slot(me);
+  double f[3], g[3];
+  for (int k = 0; k < 3; k++) {
+    f[k] = wrap_frac(frac[k], k);
+    g[k] = vbox.lo[k] + f[k] * vbox.prd[k];
+  }
+  auto own_new = [&]() {
+    std::copy(f, f + 3, genfrac.begin() + 3 * home);
+    std::copy(g, g + 3, gen.begin() + 3 * home);
+    wgt[home] = weight;
+  };
+  auto fallback = [&]() {
+    own_new();
+    std::vector<double> af, aw;
+    gather_generators(af, aw);
+    set_generators(af, aw);
+  };
+  cutlinks = -1.0;
+  if (full || nprocs == 1) {    // the same on every rank: every branch below is collective
+    own_new();
+    if (full && nprocs > 1) fallback();
+    return;
+  }
+
+  VD3::GenSet old, known, knownf, big, bigf;
+  for (std::size_t s = 0; s < hid.size(); s++) old.add(hid[s], &gen[3 * s], wgt[s]);
+  const double d = VD3::gen_dist(vbox, me, old.pos(home), me, g);
+  double mx[3] = {d, weight, -weight}, all[3];
+  MPI_Allreduce(mx, all, 3, MPI_DOUBLE, MPI_MAX, world);
+  // what the cells after the move will need: their radii may grow by about the
+  // displacements (the next rebuild checks, see covered())
+  const double need = VD3::held_radius(vbox, rhomax_last + 2.0 * all[0],
+                                       std::max(cutghost[0], 0.0),
+                                       std::max(wspread_last, all[1] + all[2]));
+  const VD3::GenPlan plan = VD3::gen_plan(vbox, heldradius, need, all[0], rhomax_last);
+  if (plan.fallback) return fallback();
+
+  // round 1: my new generator (box fractions) to the ranks of my held set
+  const double rec[VD3::GENREC] = {static_cast<double>(me), f[0], f[1], f[2], weight};
+  std::vector<int> dest, src;
+  std::vector<std::vector<double>> msg, got;
+  for (int id : hid)
+    if (id != me) dest.push_back(id), msg.emplace_back(rec, rec + VD3::GENREC);
+  VD3::sparse_exchange(world, 30, dest, msg, src, got);
+  knownf.add(me, f, weight);
+  for (const auto &m : got) knownf.unpack(m);
+  knownf.sort();
+  auto to_box = [&](const VD3::GenSet &in, VD3::GenSet &out) {
+    out = VD3::GenSet();
+    for (int s = 0; s < in.size(); s++) {
+      double y[3];
+      for (int k = 0; k < 3; k++) y[k] = vbox.lo[k] + in.pos(s)[k] * vbox.prd[k];
+      out.add(in.ids[s], y, in.w[s]);
+    }
+  };
+  to_box(knownf, known);
+
+  std::vector<std::vector<double>> got2;
+  VD3::GenSet allf = knownf;
+  if (plan.round2) {
+    // the generators that moved beyond delta, by one fixed-size record of NBIG
+    int mine = d > plan.delta ? 1 : 0, before = 0, total = 0;
+    MPI_Allreduce(&mine, &total, 1, MPI_INT, MPI_SUM, world);
+    if (total > NBIG) return fallback();
+    MPI_Exscan(&mine, &before, 1, MPI_INT, MPI_SUM, world);
+    if (me == 0) before = 0;
+    std::vector<double> slots(VD3::GENREC * NBIG, 0.0), bigall(VD3::GENREC * NBIG);
+    if (mine) {
+      std::copy(rec, rec + VD3::GENREC, slots.begin() + VD3::GENREC * before);
+      slots[VD3::GENREC * before] += 1.0;    // 0: an empty slot
+    }
+    MPI_Allreduce(slots.data(), bigall.data(), slots.size(), MPI_DOUBLE, MPI_SUM, world);
+    for (int b = 0; b < total; b++) {
+      bigall[VD3::GENREC * b] -= 1.0;
+      bigf.add(static_cast<int>(bigall[VD3::GENREC * b]), &bigall[VD3::GENREC * b + 1],
+               bigall[VD3::GENREC * b + 4]);
+    }
+    bigf.sort();
+    to_box(bigf, big);
+
+    // round 2: the pairs whose midpoint lies in my old cell, as box fractions
+    VD3::round2_messages(vbox, me, old, known, big, heldradius, plan.Rnew, rhomax_last, dest, msg);
+    for (auto &m : msg)
+      for (std::size_t r = 0; r < m.size(); r += VD3::GENREC) {
+        const int s = knownf.slot(static_cast<int>(m[r]));
+        std::copy(knownf.pos(s), knownf.pos(s) + 3, m.begin() + r + 1);
+      }
+    VD3::sparse_exchange(world, 31, dest, msg, src, got);
+    for (const auto &m : got) {
+      VD3::GenSet one, onebox;
+      one.unpack(m);
+      allf.unpack(m);
+      to_box(one, onebox);
+      got2.emplace_back();
+      for (int s = 0; s < onebox.size(); s++) onebox.pack(s, got2.back());
+    }
+    for (int s = 0; s < bigf.size(); s++) allf.add(bigf.ids[s], bigf.pos(s), bigf.w[s]);
+    allf.sort();
+    nround2++;
+  }
+
+  VD3::GenSet out;
+  VD3::gen_finish(vbox, me, known, got2, big, plan.Rnew, out);
+  hid = out.ids;
+  gen = out.g;
+  wgt = out.w;
+  genfrac.resize(3 * hid.size());
+  for (std::size_t s = 0; s < hid.size(); s++) {
+    const int a = allf.slot(hid[s]);
+    std::copy(allf.pos(a), allf.pos(a) + 3, genfrac.begin() + 3 * s);
+  }
+  heldradius = plan.Rnew;
+}
+
+/* ----------------------------------------------------------------------
+   the radius of the held sets that the cells of the last rebuild need (VD3::held_radius),
+   and the held set cut down to the radius
+------------------------------------------------------------------------- */
+
+double CommVD3::heldneed() const
+{
+  return VD3::held_radius(vbox, rhomax_last, std::max(cutghost[0], 0.0), wspread_last);
+}
+
+void CommVD3::trim_held()
+{
+  VD3::GenSet all, out;
+  for (std::size_t s = 0; s < hid.size(); s++) all.add(hid[s], &gen[3 * s], wgt[s]);
+  VD3::held_select(vbox, all, me, heldradius, out);
+  std::vector<double> f, g;
+  for (int id : out.ids) {
+    const int s = held_slot(id);
+    f.insert(f.end(), genfrac.begin() + 3 * s, genfrac.begin() + 3 * s + 3);
+    g.insert(g.end(), gen.begin() + 3 * s, gen.begin() + 3 * s + 3);
+  }
+  hid = out.ids;
+  genfrac = f;
+  gen = g;
+  wgt = out.w;
+}
+
+/* ----------------------------------------------------------------------
+   true if the held set (radius heldradius around my generator) holds every generator the
+   cells of this rebuild could need: the region of the cells near mine (near_cells) and the
+   reach of every near cell (own_cell). A cell cut from too few generators is larger than the
+   true one, so its radius bounds the true one's: when that reach lies inside the held cube,
+   the cell is the true one.
+------------------------------------------------------------------------- */
+
+bool CommVD3::covered(const VD3::CellSet &near, double rhomax, double wmax, double cut,
+                      bool always) const
+{
+  if (!always && (int) hid.size() == nprocs) return true;
+  const double lmax = std::max(vbox.prd[0], std::max(vbox.prd[1], vbox.prd[2]));
+  const double R = heldradius / (1.0 + 1.0e-9) - 1.0e-8 * lmax;
+  const int home = near.index(held_slot(me));
+  // the held set is the cube of half-width heldradius around my generator (maximum norm,
+  // VD3::gen_dist2)
+  const VD3::Cell &mine = near.cells[home];
+  const double *g0 = mine.g;
+  if (!mine.empty) {
+    const double m = rhomax * (1.0 + 1.0e-9) + cut + 1.0e-8 * lmax;
+    for (int k = 0; k < vbox.dimension; k++) {
+      const double lo = mine.bbox[k] - m, hi = mine.bbox[3 + k] + m;
+      if (std::max(g0[k] - lo, hi - g0[k]) > R) return false;
+    }
+  }
+  for (std::size_t i = 0; i < near.ids.size(); i++) {
+    const VD3::Cell &c = near.cells[i];
+    const int s = near.ids[i];
+    const double rho = VD3::cell_radius(c);
+    const double reach = rho + std::sqrt(rho * rho + std::max(0.0, wmax - wgt[s]));
+    if (VD3::gen_dist(vbox, -1, g0, me, &gen[3 * s]) + reach > R) return false;
+  }
+  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -167,47 +401,94 @@ void CommVD3::set_generators(const std::vector<double> &frac, const std::vector<
 void CommVD3::rebuild(double cut)
 {
   set_vbox();
-  gen.resize(3 * nprocs);
-  for (int i = 0; i < nprocs; i++)
+  const int n = hid.size();
+  gen.resize(3 * n);
+  for (int i = 0; i < n; i++)
     for (int k = 0; k < 3; k++) {
-      double f = genfrac[3 * i + k];
-      if (vbox.periodic[k]) f -= std::floor(f);
-      else f = std::min(std::max(f, SMALL), 1.0 - SMALL);
-      if ((k == 2 && vbox.dimension == 2) || k == slab) f = 0.5;
-      genfrac[3 * i + k] = f;
+      const double f = genfrac[3 * i + k] = wrap_frac(genfrac[3 * i + k], k);
       gen[3 * i + k] = vbox.lo[k] + f * vbox.prd[k];
     }
 
   // generators driven into the same clamped point (several pushed through one wall, or a
   // file with repeated points) would give cells of no volume: move the later ones apart
-  // along the first free direction, the same way on every rank
+  // along the first free direction, the same way on every rank (coincident generators are
+  // held together: they are at distance 0)
   int free = -1;
   for (int k = 0; k < vbox.dimension && free < 0; k++)
     if (k != slab) free = k;
   const bool coincide = free >= 0 && has_coincident();
-  for (int i = 1; i < nprocs && coincide; i++)
+  for (int i = 1; i < n && coincide; i++)
     for (int j = 0; j < i; j++) {
       bool same = true;
       for (int k = 0; k < 3; k++) same = same && std::fabs(genfrac[3 * i + k] - genfrac[3 * j + k]) < 1.0e-9;
       if (!same) continue;
       double &f = genfrac[3 * i + free];
-      f += (f < 0.5 ? 1.0e-6 : -1.0e-6) * (i - j);
+      f += (f < 0.5 ? 1.0e-6 : -1.0e-6) * (hid[i] - hid[j]);
       gen[3 * i + free] = vbox.lo[free] + f * vbox.prd[free];
       j = -1;    // check again against all earlier ones
     }
 
+  // the weight range of all ranks (one fixed-size reduction), the bins of all P of which
+  // the held generators are a part
+  const int home = held_slot(me);
+  double wr[2] = {-wgt[home], wgt[home]}, wall[2];
+  MPI_Allreduce(wr, wall, 2, MPI_DOUBLE, MPI_MAX, world);
+  const double wrange[2] = {-wall[0], wall[1]};
+  search.prepare(vbox, n, gen.data(), wgt.data(), nprocs, wrange);
+
   // my cell from the generators around it, then the largest cell radius over all ranks (one
   // fixed-size reduction): it bounds how far a cell that links with mine can reach, so the
-  // cells near mine are found from the generator bins (see VD3::near_cells)
-  search.prepare(vbox, nprocs, gen.data(), wgt.data());
+  // cells near mine are found from the generator bins (see VD3::near_cells). All of it in
+  // slots of the held set, the ids of the ranks after it
   VD3::Cell own;
-  VD3::own_cell(vbox, nprocs, gen.data(), wgt.data(), search, me, own);
+  VD3::own_cell(vbox, n, gen.data(), wgt.data(), search, home, own);
   double rho = VD3::cell_radius(own), rhomax = rho;
   MPI_Allreduce(&rho, &rhomax, 1, MPI_DOUBLE, MPI_MAX, world);
-  cells_mode = VD3::near_cells(vbox, nprocs, gen.data(), wgt.data(), search, own, me, cut, rhomax,
-                               nearcells);
+  VD3::CellSet near;
+  cells_mode = VD3::near_cells(vbox, n, gen.data(), wgt.data(), search, own, home, cut, rhomax,
+                               near);
+  // a held set that cannot vouch for these cells (they grew since the move): all generators
+  // by one gather, once (counted), and the held set from them
+  if (!full) {
+    int bad = covered(near, rhomax, wrange[1], cut, false) ? 0 : 1, anybad = 0;
+    MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
+    if (anybad) {
+      std::vector<double> f, w;
+      gather_generators(f, w);
+      set_generators(f, w);
+      rebuild(cut);
+      return;
+    }
+  }
+  rhomax_last = rhomax;
+  wspread_last = wrange[1] - wrange[0];
+  if (full) {
+    // all P held (the vd3 command, a restart, a fallback): the held set of the radius these
+    // cells need, and the cells again from it alone (the same cells: it holds their cutters).
+    // Where that radius cannot vouch for them (a box a few cells wide) every rank keeps all
+    full = false;
+    heldradius = VD3::HELD_GROW * heldneed();
+    int bad = covered(near, rhomax, wrange[1], cut, true) ? 0 : 1, anybad = 0;
+    MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
+    if (anybad || rebuild_depth > 0) heldradius = HUGE_VAL;
+    else {
+      // again on every rank (collectives follow), also where the held set is still all P
+      trim_held();
+      rebuild_depth++;
+      rebuild(cut);
+      rebuild_depth--;
+      return;
+    }
+  }
+  search.set_ring(near, home);
+
+  // the near cells by rank: ids and face neighbours from held slots to ranks
+  nearcells = near;
+  for (auto &id : nearcells.ids) id = hid[id];
+  for (auto &c : nearcells.cells)
+    for (auto &f : c.faces)
+      if (f.nbr >= 0) f.nbr = hid[f.nbr];
   mycell = nearcells.cells[nearcells.index(me)];
-  search.set_ring(nearcells, me);
   cells.clear();
   cells_valid = false;
 
@@ -219,7 +500,7 @@ void CommVD3::rebuild(double cut)
   // sub-box = bounding box of my cell around its generator, which may reach beyond a face
   // (atoms are stored unwrapped in it); mysplit gets its part inside the box
   for (int k = 0; k < 3; k++) {
-    double lo = genfrac[3 * me + k], hi = lo;
+    double lo = genfrac[3 * home + k], hi = lo;
     if (!mine.empty()) {
       lo = (mine[k] - vbox.lo[k]) / vbox.prd[k];
       hi = (mine[3 + k] - vbox.lo[k]) / vbox.prd[k];
@@ -234,9 +515,15 @@ void CommVD3::rebuild(double cut)
 
 /* ---------------------------------------------------------------------- */
 
-const std::vector<VD3::Cell> &CommVD3::all_cells()
+const std::vector<VD3::Cell> &CommVD3::all_cells(const std::vector<double> &f,
+                                                 const std::vector<double> &w)
 {
-  if (!cells_valid) VD3::compute_cells(vbox, nprocs, gen.data(), wgt.data(), cells);
+  if (!cells_valid) {
+    std::vector<double> g(3 * nprocs);
+    for (int p = 0; p < nprocs; p++)
+      for (int k = 0; k < 3; k++) g[3 * p + k] = vbox.lo[k] + f[3 * p + k] * vbox.prd[k];
+    VD3::compute_cells(vbox, nprocs, g.data(), w.data(), cells);
+  }
   cells_valid = true;
   return cells;
 }
@@ -245,7 +532,9 @@ const std::vector<VD3::Cell> &CommVD3::all_cells()
 
 std::vector<int> CommVD3::neighbourhood() const
 {
-  return search.neighbourhood(me);
+  std::vector<int> out = search.neighbourhood(held_slot(me));
+  for (auto &q : out) q = hid[q];    // ascending slots are ascending ranks
+  return out;
 }
 
 /* ----------------------------------------------------------------------
@@ -276,7 +565,7 @@ void CommVD3::set_subbox(int whole)
 
 int CommVD3::owner(const double *x) const
 {
-  return search.find(vbox, gen.data(), wgt.data(), x);
+  return hid[search.find(vbox, gen.data(), wgt.data(), x)];
 }
 
 /* ----------------------------------------------------------------------
@@ -286,12 +575,13 @@ int CommVD3::owner(const double *x) const
 
 bool CommVD3::has_coincident() const
 {
-  std::vector<int> order(nprocs);
-  for (int i = 0; i < nprocs; i++) order[i] = i;
+  const int n = hid.size();
+  std::vector<int> order(n);
+  for (int i = 0; i < n; i++) order[i] = i;
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return genfrac[3 * a] < genfrac[3 * b]; });
-  for (int a = 0; a < nprocs; a++)
-    for (int b = a + 1; b < nprocs && genfrac[3 * order[b]] - genfrac[3 * order[a]] < 1.0e-9; b++) {
+  for (int a = 0; a < n; a++)
+    for (int b = a + 1; b < n && genfrac[3 * order[b]] - genfrac[3 * order[a]] < 1.0e-9; b++) {
       bool same = true;
       for (int k = 0; k < 3; k++)
         same = same && std::fabs(genfrac[3 * order[a] + k] - genfrac[3 * order[b] + k]) < 1.0e-9;
@@ -312,7 +602,11 @@ bool CommVD3::has_coincident() const
 
 void CommVD3::unwrap(int k, double *x, imageint &image) const
 {
-  const double *g = gen.data() + 3 * k;
+  unwrap_at(gen.data() + 3 * held_slot(k), x, image);
+}
+
+void CommVD3::unwrap_at(const double *g, double *x, imageint &image) const
+{
   imageint box[3] = {(image & IMGMASK), (image >> IMGBITS & IMGMASK), (image >> IMG2BITS)};
   bool moved = false;
   for (int d = 0; d < 3; d++) {
@@ -591,9 +885,21 @@ void CommVD3::exchange()
   nmigrated = 0;
   imageint *image = atom->image;
   int far = 0;    // 1: an atom goes to a rank I do not exchange with
+  // an owner is sure when the ring certifies it or the search's reach stays inside the held
+  // cube; otherwise (an atom that jumped beyond the held generators) it is found below
+  std::vector<int> unsure;
+  const bool allheld = (int) hid.size() == nprocs;
+  const double *ghome = gen.data() + 3 * held_slot(me);
   for (int i = 0; i < nlocal; i++) {
-    procassign[i] = owner(x[i]);
-    unwrap(procassign[i], x[i], image[i]);
+    const int k = search.find(vbox, gen.data(), wgt.data(), x[i]);
+    if (!allheld && search.lastreach > 0.0 &&
+        VD3::gen_dist(vbox, -1, x[i], me, ghome) + search.lastreach >
+            heldradius * (1.0 - 1.0e-9)) {
+      unsure.push_back(i);
+      continue;
+    }
+    procassign[i] = hid[k];
+    unwrap_at(gen.data() + 3 * k, x[i], image[i]);
     if (procassign[i] != me) {
       nmigrated++;
       if (!far && !std::binary_search(xchgprocs.begin(), xchgprocs.end(), procassign[i])) far = 1;
@@ -601,9 +907,27 @@ void CommVD3::exchange()
   }
   // the one global step of an ordinary exchange: a fixed-size reduction deciding whether
   // every atom stays within the exchange neighbours of its rank (one message to each of
-  // them) or some rank needs Irregular (after a move, or an atom that went further)
-  int anyfar = far;
-  MPI_Allreduce(&far, &anyfar, 1, MPI_INT, MPI_MAX, world);
+  // them) or some rank needs Irregular (after a move, or an atom that went further), and
+  // whether some atom's owner lies beyond its rank's held generators: then all generators
+  // by one gather (counted), those atoms searched among them, and Irregular
+  int flags[2] = {far, unsure.empty() ? 0 : 1}, anyflags[2];
+  MPI_Allreduce(flags, anyflags, 2, MPI_INT, MPI_MAX, world);
+  int anyfar = anyflags[0];
+  if (anyflags[1]) {
+    std::vector<double> f, w;
+    gather_generators(f, w);
+    allgen.resize(3 * nprocs);
+    for (int p = 0; p < nprocs; p++)
+      for (int k = 0; k < 3; k++) allgen[3 * p + k] = vbox.lo[k] + f[3 * p + k] * vbox.prd[k];
+    for (int i : unsure) {
+      procassign[i] = VD3::nearest(vbox, nprocs, allgen.data(), w.data(), x[i]);
+      unwrap_at(allgen.data() + 3 * procassign[i], x[i], image[i]);
+      if (procassign[i] != me) nmigrated++;
+    }
+    nowner_far += unsure.size();
+    allgen.clear();
+    anyfar = 1;
+  }
   if (anyfar) {
     irregular->migrate_atoms(1, 1, procassign.data());
     nexch_irregular++;
@@ -1077,7 +1401,7 @@ void CommVD3::apply_placed(int first, const double *pc, int n)
 std::string CommVD3::cell_text() const
 {
   std::string out = fmt::format("cell {} {:.10g} {:.10g} {:.10g} {:.10g} {} {}\n", me, mycell.g[0],
-                                mycell.g[1], mycell.g[2], wgt[me], mycell.verts.size() / 3,
+                                mycell.g[1], mycell.g[2], wgt[held_slot(me)], mycell.verts.size() / 3,
                                 mycell.faces.size());
   for (std::size_t v = 0; v < mycell.verts.size() / 3; v++)
     out += fmt::format("{:.10g} {:.10g} {:.10g}\n", mycell.verts[3 * v], mycell.verts[3 * v + 1],
@@ -1098,7 +1422,7 @@ std::string CommVD3::cell_text() const
 double CommVD3::memory_usage()
 {
   double bytes = 0.0;
-  bytes += (genfrac.size() + gen.size() + wgt.size()) * sizeof(double);
+  bytes += (genfrac.size() + gen.size() + wgt.size()) * sizeof(double) + hid.size() * sizeof(int);
   for (const auto &g : geoms) bytes += (g.pieces.size() + g.pack.size()) * sizeof(double);
   for (const auto &c : nearcells.cells)
     bytes += c.verts.size() * sizeof(double) + c.facevert.size() * sizeof(int) +

@@ -49,16 +49,28 @@ class CommVD3 : public CommTiled {
   int coord2proc(double *, int &, int &, int &) override;
   double memory_usage() override;
 
-  // generators in box fractions (3 per rank) and power weights (length^2 per rank)
+  // The generators (box fractions, 3 per rank) and power weights (length^2) of every rank:
+  // the comm holds those of its neighbourhood only (held(): within heldradius of mine, see
+  // vd3_genset.h), all P only from set_generators() to the next rebuild.
+  // set_generators: all P (the vd3 command, a restart, the shift and grid moves)
   void set_generators(const std::vector<double> &frac, const std::vector<double> &weights);
-  const std::vector<double> &generators_frac() const { return genfrac; }
-  const std::vector<double> &generators() const { return gen; }
-  const std::vector<double> &weights() const { return wgt; }
+  // every rank's generator and weight by one allgather: O(P), for the paths that need all
+  // (restart file, shift and grid moves, vd3 again); counted in ngather
+  void gather_generators(std::vector<double> &frac, std::vector<double> &weights);
+  // my new generator after a move (box fractions, weight), the held sets updated by messages
+  // between held ranks (VD3::gen_plan); a gather only where the plan cannot carry the move
+  void move_generator(const double *frac, double weight);
+  const std::vector<int> &held() const { return hid; }    // ids of the held generators
+  int held_slot(int id) const;                             // -1: not held
+  const double *held_frac(int id) const { return genfrac.data() + 3 * held_slot(id); }
+  double held_weight(int id) const { return wgt[held_slot(id)]; }
+  double held_radius() const { return heldradius; }
   const VD3::Cell &cell() { return mycell; }
-  // the cells of all ranks, built on the first call after a rebuild (the shift move of fix
-  // vd3/balance moves every generator from its cell's faces); O(P): the comm itself needs
-  // only the cells near mine
-  const std::vector<VD3::Cell> &all_cells();
+  // the cells of all ranks from all generators (gather_generators), built on the first call
+  // after a rebuild (the shift move of fix vd3/balance moves every generator from its cell's
+  // faces); O(P): the comm itself needs only the cells near mine
+  const std::vector<VD3::Cell> &all_cells(const std::vector<double> &frac,
+                                          const std::vector<double> &weights);
   const VD3::Box &box() const { return vbox; }
   // my cell's face neighbours and theirs, with me, ascending (from the last rebuild; just me
   // before any): the ranks whose trial generators the centroidal move of fix vd3/balance
@@ -70,6 +82,7 @@ class CommVD3 : public CommTiled {
   void migrate();               // send every owned atom to its owner now (any distance)
   int owner(const double *x) const;
   void unwrap(int k, double *x, imageint &image) const;    // into the image of cell k
+  void unwrap_at(const double *g, double *x, imageint &image) const;    // ... of generator g
 
   std::string cell_text() const;
   void check_styles();    // refuse styles that need brick comm or read the RCB split    // this rank's cell geometry, one block of text
@@ -91,9 +104,26 @@ class CommVD3 : public CommTiled {
   int forward_messages() const { return sendgroups.size(); }    // per forward comm
   int cells_built() const { return nearcells.ids.size(); }      // at the last rebuild
   int cells_mode;    // last rebuild: 1 if some near cells came from a container of all ranks
+  // counters since vd3 was installed (this rank): gathers of all generators (held sets that
+  // could not carry a move or a rebuild, owners beyond them, and the global paths), atoms
+  // whose owner lay beyond the held set, and held-set updates by round 2
+  bigint ngather, nowner_far, nround2;
 
  private:
+  // the held generators: ids ascending, box fractions, box coordinates (from the last
+  // rebuild), weights; full: all P (set_generators, a fallback) until the next rebuild
+  std::vector<int> hid;
   std::vector<double> genfrac, gen, wgt;
+  bool full;
+  double heldradius;                 // the held sets' radius (the same on all ranks)
+  double rhomax_last, wspread_last;  // largest cell radius, weight range at the last rebuild
+  double heldneed() const;           // the radius the cells of the last rebuild need
+  double wrap_frac(double f, int k) const;    // a box fraction as the cells take it
+  void trim_held();                  // the held set within heldradius of mine
+  bool covered(const VD3::CellSet &near, double rhomax, double wmax, double cut,
+               bool always) const;
+  int rebuild_depth = 0;
+  std::vector<double> allgen;       // all generators of a gather for far owners (box coords)
   VD3::Box vbox;
   VD3::Cell mycell;
   VD3::CellSet nearcells;           // my cell and every cell that can link with it

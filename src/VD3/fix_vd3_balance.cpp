@@ -157,7 +157,7 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
   next_reneighbor = -1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 10;
+  size_vector = 11;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
@@ -241,9 +241,9 @@ void FixVD3Balance::setup_pre_exchange()
   if (mode == CENTROIDAL) {
     const double t0 = wait_for_all();
     CommVD3 *c = vd3();
-    std::vector<double> frac = c->generators_frac(), w = c->weights();
-    centroidal(frac, w, ninitial, 1, 1);
-    c->set_generators(frac, w);
+    double f[3], w;
+    centroidal(f, w, ninitial, 1, 1);
+    c->move_generator(f, w);
     nrebalance += 1.0;
     cost += platform::walltime() - t0;
     return;
@@ -260,26 +260,26 @@ void FixVD3Balance::setup_pre_exchange()
   cost += platform::walltime() - tfill;
   const double t0 = wait_for_all();
   CommVD3 *c = vd3();
-  std::vector<double> frac = c->generators_frac();
+  std::vector<double> frac, w;
+  c->gather_generators(frac, w);    // the shift move's setup needs all P (O(P))
   if (ngrid) {
     collect_grid(buf, 0, 0);
     if (comm->me == 0) {
       grid.collect(buf.data());
-      setup_moves(frac);
+      setup_moves(frac, w);
     }
     MPI_Bcast(frac.data(), frac.size(), MPI_DOUBLE, 0, world);
   } else
-    setup_moves(frac);
-  c->set_generators(frac, c->weights());
+    setup_moves(frac, w);
+  c->set_generators(frac, w);
   nrebalance += 1.0;
   cost += platform::walltime() - t0;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixVD3Balance::setup_moves(std::vector<double> &frac)
+void FixVD3Balance::setup_moves(std::vector<double> &frac, const std::vector<double> &w)
 {
-  const std::vector<double> &w = vd3()->weights();
   iterate(frac, w, ninitial, 1);
   if (nlloyd > 0) {
     // Lloyd steps from the balanced start make compact cells (fewer ghosts); for matter of
@@ -453,9 +453,9 @@ void FixVD3Balance::rebalance()
     drift[0] = drift[1] = drift[2] = 0.0;
     cost += platform::walltime() - t0;
     t0 = wait_for_all();
-    std::vector<double> frac = c->generators_frac(), w = c->weights();
-    imbalance = centroidal(frac, w, niter, 0, 0);
-    c->set_generators(frac, w);
+    double f[3], w;
+    imbalance = centroidal(f, w, niter, 0, 0);
+    c->move_generator(f, w);
     pending = 1;
     nrebalance += 1.0;
     cost += platform::walltime() - t0;
@@ -482,6 +482,8 @@ void FixVD3Balance::rebalance()
   }
   drift[0] = drift[1] = drift[2] = 0.0;
   std::vector<double> all(8 * nprocs), frac(3 * nprocs), weights(nprocs), buf;
+  // the shift move is global: every generator (O(P), one allgather), for move() on any rank
+  c->gather_generators(shiftfrac, shiftw);
   const bool usegrid = ngrid && niter > 1 && !power;
   // the last move balanced, so this one likely does too: the gather and the load grid in one
   // message per rank to rank 0, posted before the barrier
@@ -537,8 +539,8 @@ static constexpr double WEIGHT_GAIN = 0.5;
    the present cells on the trial loads (unit: 1 per atom of the group, see atom_weights).
 ------------------------------------------------------------------------- */
 
-double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> &weights,
-                                 int nmax, int unit, int converge)
+double FixVD3Balance::centroidal(double *myfrac, double &myweight, int nmax, int unit,
+                                 int converge)
 {
   CommVD3 *c = vd3();
   const int me = comm->me, nprocs = comm->nprocs, nlocal = atom->nlocal;
@@ -559,10 +561,11 @@ double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> 
   std::vector<double> &ng = tr.g, &nw = tr.w;
   nb = c->neighbourhood();
   for (int q : nb) {
-    double f[3] = {frac[3 * q], frac[3 * q + 1], frac[3 * q + 2]}, g[3];
+    const double *fq = c->held_frac(q);
+    double f[3] = {fq[0], fq[1], fq[2]}, g[3];
     wrap_one(f, g);
     ng.insert(ng.end(), g, g + 3);
-    nw.push_back(weights[q]);
+    nw.push_back(c->held_weight(q));
   }
 
   double best = -1.0, measured = 1.0, bestmine[4] = {0.0, 0.0, 0.0, 0.0};
@@ -678,21 +681,15 @@ double FixVD3Balance::centroidal(std::vector<double> &frac, std::vector<double> 
     if (!splits.empty()) followers_known = false;    // the same on every rank
   }
 
-  // every rank's new generator (the comm holds them all), weights shifted to a minimum of 0
+  // my new generator (CommVD3::move_generator sends it to the ranks that hold it), the
+  // weights shifted to a minimum of 0 (one fixed-size reduction)
   const int self = tr.slot(me);
-  double mine[4], wmin = 0.0;
-  for (int k = 0; k < 3; k++) mine[k] = (ng[3 * self + k] - box.lo[k]) / box.prd[k];
-  mine[3] = nw[self];
-  std::vector<double> all(4 * nprocs);
-  MPI_Allgather(mine, 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, world);
-  for (int p = 0; p < nprocs; p++) {
-    for (int k = 0; k < 3; k++) frac[3 * p + k] = all[4 * p + k];
-    weights[p] = all[4 * p + 3];
-    wmin = p ? std::min(wmin, weights[p]) : weights[p];
-  }
-  for (double &w : weights) w -= wmin;
-  std::vector<double> gen(3 * nprocs);
-  wrap(frac, gen);
+  for (int k = 0; k < 3; k++) myfrac[k] = (ng[3 * self + k] - box.lo[k]) / box.prd[k];
+  double wneg = -nw[self], wtop;
+  MPI_Allreduce(&wneg, &wtop, 1, MPI_DOUBLE, MPI_MAX, world);
+  myweight = nw[self] + wtop;
+  double g[3];
+  wrap_one(myfrac, g);
   return measured;
 }
 
@@ -871,8 +868,8 @@ void FixVD3Balance::move(const std::vector<double> &all, std::vector<double> &fr
 
   // inside the tolerance only the matter is followed: no balancing move, no migration for it
   const bool balance = imbalance > thresh;
-  const std::vector<VD3::Cell> &cells = c->all_cells();
-  const std::vector<double> &wold = c->weights();
+  const std::vector<VD3::Cell> &cells = c->all_cells(shiftfrac, shiftw);
+  const std::vector<double> &wold = shiftw;
   const double wtop = *std::max_element(wold.begin(), wold.end());
   for (int p = 0; p < nprocs; p++) {
     const double *a = all.data() + 8 * p;
@@ -1248,8 +1245,8 @@ double FixVD3Balance::compute_scalar()
    7 fewest and 8 most atoms owned by a rank after the last rebalance, 9 the wait for the
    slowest rank at the start of the moves (s, max over ranks; wait_for_all), 10 the most
    ranks a rank sent the sums of a step of the last centroidal move to (max over ranks; 0
-   for the shift move). 2-4, 7, 8 are reduced here, at the first request after a move
-   (statistics()), not by the move.
+   for the shift move), 11 the most generators a rank holds (max over ranks). 2-4, 7, 8 are
+   reduced here, at the first request after a move (statistics()), not by the move.
 ------------------------------------------------------------------------- */
 
 double FixVD3Balance::compute_vector(int i)
@@ -1280,6 +1277,11 @@ double FixVD3Balance::compute_vector(int i)
       MPI_Allreduce(&followed, &most, 1, MPI_DOUBLE, MPI_MAX, world);
       return most;
     }
+    case 10: {
+      double held = vd3()->held().size(), most;
+      MPI_Allreduce(&held, &most, 1, MPI_DOUBLE, MPI_MAX, world);
+      return most;
+    }
     default: {
       // summed on each rank, max over ranks only here: no collective per rebalance
       double t = cost + vd3()->time_cells, tmax;
@@ -1297,10 +1299,13 @@ void FixVD3Balance::write_restart(FILE *fp)
 {
   CommVD3 *c = vd3();
   const int nprocs = comm->nprocs;
-  std::vector<double> buf;
+  // the comm holds its neighbourhood only: all generators by one gather (O(P), as a restart
+  // file holds every rank's data anyway)
+  std::vector<double> buf, frac, w;
+  c->gather_generators(frac, w);
   buf.push_back(nprocs);
-  buf.insert(buf.end(), c->generators_frac().begin(), c->generators_frac().end());
-  buf.insert(buf.end(), c->weights().begin(), c->weights().end());
+  buf.insert(buf.end(), frac.begin(), frac.end());
+  buf.insert(buf.end(), w.begin(), w.end());
   if (comm->me == 0) {
     int size = buf.size() * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);

@@ -60,7 +60,8 @@ class FixVD3Balance : public Fix {
   void move(const std::vector<double> &, std::vector<double> &, std::vector<double> &);
   void grid_move(const std::vector<double> &, int, const std::vector<double> &,
                  std::vector<double> &, std::vector<double> &);
-  double centroidal(std::vector<double> &, std::vector<double> &, int, int, int);
+  double centroidal(double *, double &, int, int, int);
+  std::vector<double> shiftfrac, shiftw;    // all generators for the shift move (gathered)
   struct Split {
     int empty, donor;    // a cell without load and the cell it takes half of
     double g[3], w;      // the empty cell's new generator and weight
@@ -78,7 +79,7 @@ class FixVD3Balance : public Fix {
   void reduce_grid(std::vector<double> &, int, int, const double *mine = nullptr);
   void send_grid(std::vector<double> &, int, int, const double *);
   void collect_grid(std::vector<double> &, int, int);
-  void setup_moves(std::vector<double> &);
+  void setup_moves(std::vector<double> &, const std::vector<double> &);
   void lloyd(std::vector<double> &, const std::vector<double> &, int);
   void wrap(std::vector<double> &, std::vector<double> &);
   void snapshot();

@@ -117,8 +117,10 @@ void VD3Command::command(int narg, char **arg)
   }
 
   if (init == CENTRES) {
-    if (vd3) frac = vd3->generators_frac();
-    else {
+    if (vd3) {
+      std::vector<double> w;
+      vd3->gather_generators(frac, w);
+    } else {
       double mine[3];
       for (int k = 0; k < 3; k++)
         mine[k] = 0.5 * (domain->sublo[k] + domain->subhi[k] - 2.0 * domain->boxlo[k]) /
@@ -144,9 +146,15 @@ void VD3Command::command(int narg, char **arg)
   if (slab >= 0)
     for (int p = 0; p < nprocs; p++) frac[3 * p + slab] = 0.5;
 
-  // coincident generators make an ill-defined diagram
-  for (int p = 0; p < nprocs; p++)
-    for (int q = p + 1; q < nprocs; q++) {
+  // coincident generators make an ill-defined diagram: a sweep along x (O(P log P), once)
+  std::vector<int> order(nprocs);
+  for (int p = 0; p < nprocs; p++) order[p] = p;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return frac[3 * a] < frac[3 * b] || (frac[3 * a] == frac[3 * b] && a < b);
+  });
+  for (int a = 0; a < nprocs; a++)
+    for (int b = a + 1; b < nprocs && frac[3 * order[b]] - frac[3 * order[a]] < 1.0e-8; b++) {
+      const int p = std::min(order[a], order[b]), q = std::max(order[a], order[b]);
       double r2 = 0.0;
       for (int k = 0; k < 3; k++) r2 += std::pow(frac[3 * p + k] - frac[3 * q + k], 2);
       if (r2 < 1.0e-16)
@@ -159,7 +167,10 @@ void VD3Command::command(int narg, char **arg)
     vd3 = new CommVD3(lmp, oldcomm);
     comm = vd3;
     delete oldcomm;
-  } else weights = vd3->weights();
+  } else {
+    std::vector<double> f;
+    vd3->gather_generators(f, weights);
+  }
   vd3->check_styles();
   vd3->slab = slab;
   vd3->images = images;
@@ -281,13 +292,15 @@ void VD3Command::stats()
     nbins = (double) nb->nbinx * nb->nbiny * nb->nbinz;
   }
   // and the cells each rank built at its last rebuild, and whether from the whole box
-  double mine[9] = {(double) vd3->owner_ring(), (double) vd3->owner_wide(),
+  // and the generators each rank holds, the atoms whose owner lay beyond them
+  double mine[11] = {(double) vd3->owner_ring(), (double) vd3->owner_wide(),
                     (double) vd3->nexch_messages, (double) vd3->nexch_bytes,
                     (double) vd3->exchange_neighbours_count(), (double) vd3->forward_messages(),
-                    mbins, (double) vd3->cells_built(), vd3->cells_mode ? 1.0 : 0.0};
-  double sum[9], most[9];
-  MPI_Allreduce(mine, sum, 9, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(mine, most, 9, MPI_DOUBLE, MPI_MAX, world);
+                    mbins, (double) vd3->cells_built(), vd3->cells_mode ? 1.0 : 0.0,
+                    (double) vd3->held().size(), (double) vd3->nowner_far};
+  double sum[11], most[11];
+  MPI_Allreduce(mine, sum, 11, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(mine, most, 11, MPI_DOUBLE, MPI_MAX, world);
   if (comm->me == 0) {
     const double nlocal = std::max<double>(1.0, (double) vd3->nexch_local);
     utils::logmesg(lmp,
@@ -305,5 +318,10 @@ void VD3Command::stats()
     utils::logmesg(lmp, "vd3 stats: cells built per rank {:.4g} mean {:.0f} max of {}, {:.0f} "
                    "ranks from a whole-box container\n", sum[7] / nprocs, most[7], nprocs,
                    sum[8]);
+    // the gathers are collective: every rank counts the same
+    utils::logmesg(lmp, "vd3 stats: generators held per rank {:.4g} mean {:.0f} max of {}; "
+                   "gathers of all generators {}, held-set updates by round 2 {}, owners "
+                   "beyond the held set {:.0f}\n", sum[9] / nprocs, most[9], nprocs,
+                   vd3->ngather, vd3->nround2, sum[10]);
   }
 }

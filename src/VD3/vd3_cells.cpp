@@ -265,8 +265,9 @@ void VD3::cell_pieces(const Box &b, const Cell &cell, double pad, std::vector<do
    or a 2-d box keeps one bin across the others)
 ------------------------------------------------------------------------- */
 
-void VD3::GenBins::build(const Box &b, int ngen, const double *gen)
+void VD3::GenBins::build(const Box &b, int ngen, const double *gen, int ntotal)
 {
+  const int nall = ntotal > 0 ? ntotal : ngen;
   box = b;
   bool spread[3] = {false, false, false};
   double vol = 1.0;
@@ -275,40 +276,50 @@ void VD3::GenBins::build(const Box &b, int ngen, const double *gen)
     for (int i = 1; i < ngen && !spread[k]; i++) spread[k] = gen[3 * i + k] != gen[k];
     if (spread[k]) vol *= b.prd[k], nd++;
   }
-  const double h = nd ? std::pow(vol / ngen, 1.0 / nd) : 1.0;
+  const double h = nd ? std::pow(vol / nall, 1.0 / nd) : 1.0;
   this->h = 0.0;
   for (int k = 0; k < 3; k++) {
     nb[k] = 1;
-    if (spread[k]) nb[k] = std::max(1, std::min(ngen, static_cast<int>(b.prd[k] / h)));
+    if (spread[k]) nb[k] = std::max(1, std::min(nall, static_cast<int>(b.prd[k] / h)));
     inv[k] = nb[k] / b.prd[k];
     if (spread[k]) this->h = std::max(this->h, b.prd[k] / nb[k]);
   }
   if (!nd)
     for (int k = 0; k < b.dimension; k++) this->h = std::max(this->h, b.prd[k]);
-  const int nbins = nb[0] * nb[1] * nb[2];
-  std::vector<int> bin(ngen);
-  start.assign(nbins + 1, 0);
+  // only the occupied bins are stored (O(ngen), whatever ntotal), generators ascending in each
+  std::vector<std::pair<long long, int>> bin(ngen);
   for (int i = 0; i < ngen; i++) {
     int c[3];
     for (int k = 0; k < 3; k++) {
       c[k] = static_cast<int>(std::floor((gen[3 * i + k] - b.lo[k]) * inv[k]));
       c[k] = std::min(std::max(c[k], 0), nb[k] - 1);
     }
-    bin[i] = c[0] + nb[0] * (c[1] + nb[1] * c[2]);
-    start[bin[i] + 1]++;
+    bin[i] = {c[0] + static_cast<long long>(nb[0]) * (c[1] + static_cast<long long>(nb[1]) * c[2]), i};
   }
-  for (int c = 0; c < nbins; c++) start[c + 1] += start[c];
+  std::sort(bin.begin(), bin.end());
+  codes.clear();
+  start.clear();
   ids.resize(ngen);
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (int i = 0; i < ngen; i++) ids[fill[bin[i]]++] = i;
+  for (int i = 0; i < ngen; i++) {
+    if (codes.empty() || codes.back() != bin[i].first) {
+      codes.push_back(bin[i].first);
+      start.push_back(i);
+    }
+    ids[i] = bin[i].second;
+  }
+  start.push_back(ngen);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void VD3::OwnerSearch::prepare(const Box &b, int ngen, const double *gen, const double *w)
+void VD3::OwnerSearch::prepare(const Box &b, int ngen, const double *gen, const double *w,
+                               int ntotal, const double *wrange)
 {
   wmax = wmin = 0.0;
-  if (w) {
+  if (wrange) {
+    wmin = wrange[0];
+    wmax = std::max(0.0, wrange[1]);
+  } else if (w) {
     wmax = std::max(0.0, *std::max_element(w, w + ngen));
     wmin = *std::min_element(w, w + ngen);
   }
@@ -317,7 +328,7 @@ void VD3::OwnerSearch::prepare(const Box &b, int ngen, const double *gen, const 
   double lmax = 0.0;
   for (int k = 0; k < b.dimension; k++) lmax = std::max(lmax, b.prd[k]);
   tol = 1.0e-10 * lmax * lmax;
-  bins.build(b, ngen, gen);
+  bins.build(b, ngen, gen, ntotal);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -380,12 +391,14 @@ int VD3::OwnerSearch::find(const Box &b, const double *gen, const double *w,
     if (powdist(b, x, gen + 3 * around[q], w ? w[around[q]] : 0.0) - db <= tol) sure = false;
   if (sure) {
     nring++;
+    lastreach = 0.0;
     return best;
   }
 
   // a generator k ties or beats the ring's best only if |x - g_k|^2 <= db + w_k
   nwide++;
   const double reach2 = db + wmax + tol;
+  lastreach = std::sqrt(std::max(reach2, 0.0)) * (1.0 + 1.0e-9);
   bins.near(x, std::sqrt(std::max(reach2, 0.0)), [&](int k) {
     const double d = powdist(b, x, gen + 3 * k, w ? w[k] : 0.0);
     if (d < db || (d == db && k < best)) best = k, db = d;

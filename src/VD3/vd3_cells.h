@@ -82,7 +82,9 @@ namespace VD3 {
   // total count. Bins wrap around the faces where the box has images.
   class GenBins {
    public:
-    void build(const Box &b, int ngen, const double *gen);
+    // ntotal: the bins of ntotal generators (their edge and count), of which these ngen are
+    // a part (a rank's held set: the same bins as all of them, only the occupied ones stored)
+    void build(const Box &b, int ngen, const double *gen, int ntotal = -1);
     // f(k) for every generator k within distance r of x (nearest image), and some farther
     template <class F> void near(const double *x, double r, F f) const
     {
@@ -115,10 +117,33 @@ namespace VD3 {
           last[k] = std::min(last[k], nb[k] - 1);
         }
       }
+      long long span = 1;
+      for (int k = 0; k < 3; k++) span *= last[k] - first[k] + 1;
+      if (span > static_cast<long long>(codes.size())) {
+        // a region of more bins than are occupied: the occupied ones that lie in it
+        for (std::size_t c = 0; c < codes.size(); c++) {
+          const int cc[3] = {static_cast<int>(codes[c] % nb[0]),
+                             static_cast<int>(codes[c] / nb[0] % nb[1]),
+                             static_cast<int>(codes[c] / nb[0] / nb[1])};
+          bool in = true;
+          for (int k = 0; k < 3 && in; k++) {
+            const int d = cc[k] - first[k];
+            in = wrap[k] ? ((d % nb[k]) + nb[k]) % nb[k] <= last[k] - first[k]
+                         : cc[k] >= first[k] && cc[k] <= last[k];
+          }
+          if (in)
+            for (int q = start[c]; q < start[c + 1]; q++) f(ids[q]);
+        }
+        return;
+      }
       for (int i = first[0]; i <= last[0]; i++)
         for (int j = first[1]; j <= last[1]; j++)
           for (int l = first[2]; l <= last[2]; l++) {
-            const int c = wrap_bin(i, 0) + nb[0] * (wrap_bin(j, 1) + nb[1] * wrap_bin(l, 2));
+            const long long code = wrap_bin(i, 0) +
+                static_cast<long long>(nb[0]) * (wrap_bin(j, 1) + static_cast<long long>(nb[1]) * wrap_bin(l, 2));
+            auto it = std::lower_bound(codes.begin(), codes.end(), code);
+            if (it == codes.end() || *it != code) continue;
+            const std::size_t c = it - codes.begin();
             for (int q = start[c]; q < start[c + 1]; q++) f(ids[q]);
           }
     }
@@ -131,7 +156,8 @@ namespace VD3 {
     int nb[3] = {1, 1, 1};
     double inv[3] = {0.0, 0.0, 0.0};
     double h = 1.0;
-    std::vector<int> start, ids;
+    std::vector<long long> codes;    // the occupied bins, ascending
+    std::vector<int> start, ids;     // codes[c] holds ids[start[c] .. start[c + 1])
     int wrap_bin(int i, int k) const { return ((i % nb[k]) + nb[k]) % nb[k]; }
   };
 
@@ -176,9 +202,13 @@ namespace VD3 {
     double tol = 0.0;                       // certainty margin of a power distance (length^2)
     GenBins bins;
     mutable long nring = 0, nwide = 0;      // answers from the ring / from a wider search
+    mutable double lastreach = 0.0;         // reach of the last find's wider search (0: ring)
 
-    // the weight range, tol and the bins of all generators (what the cells need first)
-    void prepare(const Box &b, int ngen, const double *gen, const double *w);
+    // the weight range, tol and the bins of all generators (what the cells need first);
+    // for a part of ntotal generators (a rank's held set), the bins of ntotal and the weight
+    // range wrange (min, max) of all of them
+    void prepare(const Box &b, int ngen, const double *gen, const double *w, int ntotal = -1,
+                 const double *wrange = nullptr);
     // the ring from the cells of home and its face neighbours (any others may be in the set)
     void set_ring(const CellSet &cells, int home);
     void build(const Box &b, int ngen, const double *gen, const double *w, const CellSet &cells,

@@ -69,8 +69,7 @@ double VD3::held_radius(const Box &b, double rhomax, double cut, double wspread)
   const double lmax = std::max(b.prd[0], std::max(b.prd[1], b.prd[2]));
   // near_cells: a generator with an image within rhomax + cut (+ margins) of the home cell's
   // box along every axis, the box within rhomax of home's generator
-  const double axis = 2.0 * rhomax * (1.0 + 1.0e-9) + cut + 1.0e-8 * lmax;
-  const double nearr = std::sqrt(static_cast<double>(b.dimension)) * axis;
+  const double nearr = 2.0 * rhomax * (1.0 + 1.0e-9) + cut + 1.0e-8 * lmax;
   // own_cell of each of them: its cutters within rho + sqrt(rho^2 + wmax - w)
   const double reach = rhomax + std::sqrt(rhomax * rhomax + std::max(0.0, wspread));
   return (nearr + reach) * (1.0 + 1.0e-9) + 1.0e-8 * lmax;
@@ -140,14 +139,7 @@ void VD3::round2_messages(const Box &b, int home, const GenSet &old, const GenSe
     if (b.periodic[q] && 2.0 * (cen + 2.0 * rho) >= b.prd[q]) binned = false;
   const double h = 2.0 * rho;
   auto rel = [&](const double *x, double *y) {
-    for (int q = 0; q < 3; q++) {
-      double d = x[q] - gold[q];
-      if (b.periodic[q]) {
-        while (d > 0.5 * b.prd[q]) d -= b.prd[q];
-        while (d < -0.5 * b.prd[q]) d += b.prd[q];
-      }
-      y[q] = d;
-    }
+    for (int q = 0; q < 3; q++) y[q] = periodic_diff(b, q, x[q] - gold[q]);
   };
   const int nside = binned ? static_cast<int>(std::ceil((cen + h) / h)) + 1 : 0;
   const int side = 2 * nside + 1;
@@ -205,14 +197,7 @@ void VD3::round2_messages(const Box &b, int home, const GenSet &old, const GenSe
       if (k == i) continue;
       // the midpoint of i and the image of k nearest to it
       double mid[3];
-      for (int q = 0; q < 3; q++) {
-        double d = known.pos(t)[q] - gi[q];
-        if (b.periodic[q]) {
-          while (d > 0.5 * b.prd[q]) d -= b.prd[q];
-          while (d < -0.5 * b.prd[q]) d += b.prd[q];
-        }
-        mid[q] = gi[q] + 0.5 * d;
-      }
+      for (int q = 0; q < 3; q++) mid[q] = gi[q] + 0.5 * periodic_diff(b, q, known.pos(t)[q] - gi[q]);
       if (gen_dist2(b, home, gold, -1, mid) > rho2) continue;
       if (gen_dist2(b, i, gi, k, known.pos(t)) > Rnew2) continue;
       if (was[a] && was[c] && gen_dist2(b, i, was[a], k, was[c]) <= Rold2) continue;

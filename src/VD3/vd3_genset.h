@@ -10,9 +10,9 @@
 // see held_radius()), and their update after a move by messages to the ranks held only.
 //
 // The held set of rank i is canonical: H_i = {k : dist(g_i, g_k) <= R} for one R on all ranks
-// (dist: the minimum-image distance, computed the same way whichever rank asks, see
-// gen_dist()), so i holds k exactly when k holds i, and the set is the one the all-P
-// computation gives. After a move (g -> g', every generator displaced by d_k, dmax the largest):
+// (dist: the largest minimum-image coordinate difference, computed the same way whichever
+// rank asks, see gen_dist2()), so i holds k exactly when k holds i, and the set is the one the
+// all-P computation gives. After a move (g -> g', every generator displaced by d_k, dmax the largest):
 //  - round 1: every rank sends its new generator to the ranks of its old held set. Any k with
 //    dist(g'_i, g'_k) <= R - 2 dmax was held (dist(g_i, g_k) <= R), so i now knows the new
 //    held set of radius R' = R - 2 dmax exactly.
@@ -32,6 +32,7 @@
 
 #include "vd3_cells.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -54,22 +55,27 @@ namespace VD3 {
   };
   static constexpr int GENREC = 5;
 
-  // squared minimum-image distance (periodic axes) between generators a (id ia) and b (id ib),
-  // computed from the one with the lower id: the same bits on every rank and either way round.
-  // Every test of a held set compares it with R^2.
+  // The distance of the held sets: the largest minimum-image coordinate difference (the
+  // maximum norm, periodic axes), as the box regions of near_cells are cut: a held set is a
+  // cube of half-width R around the rank's generator (it holds the ball of radius R). Squared,
+  // computed from the generator with the lower id: the same bits on every rank and either way
+  // round. Every test of a held set compares it with R^2. The midpoint argument of round 2
+  // holds in any norm (a cell of radius rho lies within rho of its generator in this one too).
+  // a coordinate difference along axis k, the minimum image where the box is periodic
+  inline double periodic_diff(const Box &b, int k, double d)
+  {
+    if (b.periodic[k]) {
+      while (d > 0.5 * b.prd[k]) d -= b.prd[k];
+      while (d < -0.5 * b.prd[k]) d += b.prd[k];
+    }
+    return d;
+  }
   inline double gen_dist2(const Box &b, int ia, const double *a, int ib, const double *bb)
   {
     if (ib < ia) std::swap(a, bb);
-    double r2 = 0.0;
-    for (int k = 0; k < 3; k++) {
-      double d = bb[k] - a[k];
-      if (b.periodic[k]) {
-        while (d > 0.5 * b.prd[k]) d -= b.prd[k];
-        while (d < -0.5 * b.prd[k]) d += b.prd[k];
-      }
-      r2 += d * d;
-    }
-    return r2;
+    double r = 0.0;
+    for (int k = 0; k < 3; k++) r = std::max(r, std::fabs(periodic_diff(b, k, bb[k] - a[k])));
+    return r * r;
   }
   inline double gen_dist(const Box &b, int ia, const double *a, int ib, const double *bb)
   {
@@ -79,10 +85,10 @@ namespace VD3 {
   // the generators of cand within R of generator home (which cand holds), ascending
   void held_select(const Box &b, const GenSet &cand, int home, double R, GenSet &out);
 
-  // radius of the held set that the cells of a rank need: the cells near its own (every
-  // generator with an image within rhomax + cut of its cell's box, see near_cells) and every
-  // generator that cuts one of them (within rho + sqrt(rho^2 + wmax - wmin) of its generator,
-  // see own_cell), with margins for round-off
+  // radius (maximum norm) of the held set that the cells of a rank need: the cells near its
+  // own (every generator with an image within rhomax + cut of its cell's box along every
+  // axis, see near_cells) and every generator that cuts one of them (within rho +
+  // sqrt(rho^2 + wmax - wmin) of its generator, see own_cell), with margins for round-off
   double held_radius(const Box &b, double rhomax, double cut, double wspread);
 
   // how the held sets follow a move: R the radius of the old sets, need the radius the new
@@ -94,8 +100,11 @@ namespace VD3 {
     bool round2 = false, fallback = false;
     double Rnew = 0.0, delta = 0.0;
   };
+  // the held radius a rank keeps: HELD_GROW times what its cells need (room for the moves
+  // that round 1 alone carries: 2 dmax per move until R - 2 dmax reaches the need)
+  static constexpr double HELD_GROW = 1.25;
   GenPlan gen_plan(const Box &b, double R, double need, double dmax, double rhomax,
-                   double grow = 1.5);
+                   double grow = HELD_GROW);
 
   // round 2 at rank home: to every big generator within Rnew of home's new position, home's
   // own; to every rank i of its old held set (not big), the generators k home knows now

@@ -178,7 +178,7 @@ TEST(GenSet, DistanceIsSymmetric)
   const Box b = make_box(3, 10.0, true);
   const double a[3] = {0.1, 9.9, 5.0}, c[3] = {9.95, 0.05, 5.0 + 1e-13};
   EXPECT_EQ(gen_dist(b, 3, a, 8, c), gen_dist(b, 8, c, 3, a));
-  EXPECT_NEAR(gen_dist(b, 3, a, 8, c), std::sqrt(0.15 * 0.15 + 0.15 * 0.15), 1e-12);
+  EXPECT_NEAR(gen_dist(b, 3, a, 8, c), 0.15, 1e-12);    // the maximum norm, across the faces
 }
 
 TEST(GenSet, PlanFallsBackWhenTheSetIsTooSmall)

@@ -230,3 +230,67 @@ def test_local_cells_equal_brick(run, tmp_path, deck, zone):
     # face neighbours and theirs) only, not to all 15 other ranks
     followed = float(re.findall(r"move followed (\S+)", res.stdout)[-1])
     assert 2 <= followed <= 10
+
+
+# ---------------------------------------------------------------------------------------
+# held generators: each rank holds those of its neighbourhood (within the held radius of its
+# own, vd3_genset.h), updated after a move by messages between held ranks
+
+HELD = re.compile(r"vd3 stats: generators held per rank (\S+) mean (\d+) max of (\d+); gathers of "
+                  r"all generators (\d+), held-set updates by round 2 (\d+), owners beyond the "
+                  r"held set (\d+)")
+
+# a strip of 16 cells along x, each ~19 x 4.6 sigma (shrink-wrapped in y: cells rebuilt at
+# every reneighbouring): the held radius (1.25 times what the cells need) spans ~3-4 cells each way
+STRIP_HELD = LJ_2D.replace("0 20 0 20", "0 200 0 3").replace(
+    "dimension 2\n", "dimension 2\nboundary p s p\n")
+# the same with vacuum beyond x = 140 lattice units: cells without atoms are split off their
+# donors (generators that jump), their cells grow, and the held sets follow by round 2 or a
+# gather
+STRIP_GAP = STRIP_HELD.replace("create_atoms 1 box",
+                               "region fill block 0 140 0 3 -0.5 0.5\ncreate_atoms 1 region fill")
+
+
+@pytest.mark.parametrize("deck,init", [(STRIP_HELD, "lattice 16 1 1"), (STRIP_GAP, "lattice 16 1 1")])
+def test_held_generators_bounded(run, tmp_path, deck, init):
+    steps = THERMO + "thermo 50\nrun 300\n"
+    ref = run(deck + steps, nprocs=16, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:] + ref.stderr[-2000:]
+    res = run(deck + f"vd3 init {init}\nfix b all vd3/balance 50\n" + tag_dump(100) + steps
+              + "vd3 stats\nprint 'held $(f_b[11])'\n", nprocs=16, cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-9)
+    natoms = int(ref.thermo[-1][0]["Atoms"])
+    for snap in read_tags(tmp_path / "vd3" / "tags.dump"):
+        assert snap == list(range(1, natoms + 1))
+    mean, most, nprocs, gathers, round2, far = HELD.findall(res.stdout)[-1]
+    held = float(re.findall(r"held (\S+)", res.stdout)[-1])
+    assert int(nprocs) == 16 and held == int(most)
+    if deck is STRIP_HELD:
+        # no rank holds all 16; no gather after the install (the moves: round 1)
+        assert int(most) <= 7 and int(gathers) == 0
+    else:
+        # the split cells reach across the strip: the sets grow by round 2 or a gather
+        assert int(gathers) + int(round2) >= 1
+
+
+def test_atom_beyond_held_set(run, tmp_path):
+    # an atom put 150 sigma away along the strip (3 sigma above it, clear of the others): the
+    # rank that has it holds 5 of the 16 generators, none near the atom, so its owner is found
+    # among all generators after one gather, at that exchange only; brick moves it by
+    # displace_atoms (its exchange would lose it), vd3 by set (the exchange must find it)
+    deck = STRIP_HELD.replace("create_atoms 1 box\n", "create_atoms 1 box\nregion pick block "
+                              "100.4 100.6 2.4 2.6 -0.5 0.5\ngroup jumper region pick\n")
+    steps = THERMO + "thermo 50\nrun 100\n"
+    ref = run(deck + steps + "displace_atoms jumper move 150 3.0 0 units box\nrun 100\n",
+              nprocs=16, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:] + ref.stderr[-2000:]
+    res = run(deck + "vd3 init lattice 16 1 1\nfix b all vd3/balance 50\n" + steps
+              + "variable xn equal xcm(jumper,x)+150\nvariable yn equal xcm(jumper,y)+3.0\n"
+              "set group jumper x ${xn} y ${yn}\nrun 100\nvd3 stats\n", nprocs=16,
+              cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-9)
+    assert int(res.thermo[-1][-1]["Atoms"]) == 1400
+    mean, most, nprocs, gathers, round2, far = HELD.findall(res.stdout)[-1]
+    assert int(most) <= 7 and int(far) == 1 and int(gathers) == 1
