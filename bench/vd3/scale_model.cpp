@@ -29,6 +29,7 @@
 //               each (the neighbourhood relation is symmetric)
 // Output: one JSON object per line.
 #include "vd3_cells.h"
+#include "vd3_genset.h"
 #include "vd3_centroidal.h"
 
 #include <algorithm>
@@ -288,6 +289,99 @@ int main(int argc, char **argv)
   int ldiffer = 0;
   for (int i = 0; i < nall; i++) ldiffer += ta[i] != tl[i];
 
+  // ---------------------------------------------------------------------------------
+  // this branch: the rank holds only the generators within R of its own (vd3_genset.h).
+  // Per rank, for the same 16 homes: the held set (model bookkeeping from all P, untimed),
+  // then timed on the held set alone: the bins (of all P's geometry, occupied ones only),
+  // own cell, near cells and links (checked equal to all P's), and for home the owner search
+  // (checked equal to all P's); the end-of-move update of the held set after the trial move
+  // above: round 1 (every move) and round 2 (when the set would shrink below the need)
+  const double need = VD3::held_radius(b, rhomax, cut, 0.0), R = VD3::HELD_GROW * need;
+  VD3::GenSet allset, allnew;
+  for (int i = 0; i < P; i++) allset.add(i, &gen[3 * i], w[i]), allnew.add(i, &tgen[3 * i], 0.0);
+  double t_hcells = 0.0, t_hbins = 0.0, nheld = 0.0;
+  int hdiffer = 0;
+  std::vector<int> hown(n);
+  double t_howner = 0.0;
+  for (int r = nhomes - 1; r >= 0; r--) {
+    const int h = (home + r * 7919) % P;
+    VD3::GenSet H;
+    VD3::held_select(b, allset, h, R, H);
+    nheld += H.size();
+    const int hl = H.slot(h), nh = H.size();
+    const double wrange[2] = {0.0, 0.0};
+    t0 = now();
+    VD3::OwnerSearch hs;
+    hs.prepare(b, nh, H.g.data(), H.w.data(), P, wrange);
+    t_hbins += now() - t0;
+    VD3::Cell own;
+    VD3::CellSet hnear;
+    VD3::own_cell(b, nh, H.g.data(), H.w.data(), hs, hl, own);
+    VD3::near_cells(b, nh, H.g.data(), H.w.data(), hs, own, hl, cut, rhomax, hnear);
+    std::vector<VD3::CellGeom> hg(hnear.ids.size());
+    for (std::size_t i = 0; i < hnear.ids.size(); i++)
+      VD3::cell_geometry(b, hnear.cells[i], 1, hg[i]);
+    std::vector<int> nsend;
+    std::vector<VD3::Link> hl_links;
+    VD3::home_links(b, hnear, hg, hl, cut, hl_links, nsend);
+    t_hcells += now() - t0;
+    if (r == 0) {
+      // home: links as all P's, owners as all P's
+      if (docells) {
+        hdiffer |= hl_links.size() != links_all.size();
+        for (std::size_t l = 0; !hdiffer && l < hl_links.size(); l++) {
+          hdiffer |= H.ids[hl_links[l].proc] != links_all[l].proc;
+          for (int k = 0; k < 3; k++) hdiffer |= hl_links[l].shift[k] != links_all[l].shift[k];
+        }
+      }
+      hs.set_ring(hnear, hl);
+      t0 = now();
+      for (int i = 0; i < n; i++) hown[i] = H.ids[hs.find(b, H.g.data(), H.w.data(), &x[3 * i])];
+      t_howner = now() - t0;
+      for (int i = 0; i < nall; i++) hdiffer |= hown[i] != a[i];
+    }
+  }
+  t_hcells /= nhomes;
+  t_hbins /= nhomes;
+  nheld /= nhomes;
+
+  // the end-of-move update at home after the trial move (every generator moved by up to 0.1)
+  VD3::GenSet Hold;
+  VD3::held_select(b, allset, home, R, Hold);
+  double dmax = 0.0;
+  for (int i = 0; i < P; i++)
+    dmax = std::max(dmax, VD3::gen_dist(b, i, allset.pos(i), i, allnew.pos(i)));
+  VD3::GenSet known, out1, out2, none;
+  // round 1: my record to |H| - 1 ranks, theirs from them (what the messages bring)
+  t0 = now();
+  std::vector<double> myrec;
+  allnew.pack(home, myrec);
+  for (int s2 = 0; s2 < Hold.size(); s2++) {
+    std::vector<double> m;
+    allnew.pack(Hold.ids[s2], m);
+    known.unpack(m);
+  }
+  known.sort();
+  const VD3::GenPlan plan = VD3::gen_plan(b, R, need, dmax, rhomax);
+  const double R1 = R - 2.0 * dmax - 1e-9 * L;
+  VD3::gen_finish(b, home, known, {}, none, R1, out1);
+  const double t_round1 = now() - t0;
+  // round 2 (grows the set back to HELD_GROW need): my messages as a sender, no jumps
+  t0 = now();
+  std::vector<int> dest2;
+  std::vector<std::vector<double>> msg2;
+  VD3::round2_messages(b, home, Hold, known, none, R, R, rhomax, dest2, msg2);
+  const double t_round2 = now() - t0;
+  std::size_t bytes2 = 0;
+  for (const auto &m : msg2) bytes2 += m.size() * sizeof(double);
+  {
+    VD3::GenSet ref;
+    VD3::held_select(b, allnew, home, R1, ref);
+    hdiffer |= ref.ids != out1.ids;
+  }
+  differ += hdiffer;
+  const std::size_t bytes1 = 2 * (Hold.size() - 1) * VD3::GENREC * sizeof(double);
+
   std::printf("{\"dim\": %d, \"P\": %d, \"atoms\": %d, \"compared\": %d, \"moved_away\": %d, "
               "\"owner_all_s\": %.6g, \"owner_ring_s\": %.6g, \"ring_build_s\": %.6g, "
               "\"cells_all_s\": %.6g, \"ring\": %zu, \"wide\": %ld, \"differ\": %d, "
@@ -297,11 +391,15 @@ int main(int argc, char **argv)
               "\"near\": %.1f, \"whole_box\": %d, \"rhomax\": %.4g, \"links\": %zu, "
               "\"mem_before_bytes\": %zu, \"mem_now_bytes\": %zu, \"link_differ\": %d, "
               "\"recv_links_all\": %zu, \"move_all_s\": %.6g, \"move_local_s\": %.6g, "
-              "\"follow\": %d, \"local_differ\": %d}\n",
+              "\"follow\": %d, \"local_differ\": %d, \"held\": %.1f, \"held_R\": %.4g, "
+              "\"held_bins_s\": %.6g, \"held_cells_s\": %.6g, \"held_owner_s\": %.6g, "
+              "\"round1_s\": %.6g, \"round1_bytes\": %zu, \"round2_s\": %.6g, "
+              "\"round2_bytes\": %zu, \"round2_plan\": %d, \"held_differ\": %d}\n",
               dim, P, n, nall, away, t_all, t_ring, t_ring_build, t_cells, search.ring.size(),
               search.nwide, differ, (size_t) (4 * P * sizeof(double)), t_trial_all,
               t_trial_bins, t_trial_build, tdiffer, t_links, t_near, t_links_near, t_bins,
               nnear, mode, rhomax, links_near.size(), mem_before, mem_now, link_differ, recv_links,
-              t_move_all, t_move_local, nfollow, ldiffer);
+              t_move_all, t_move_local, nfollow, ldiffer, nheld, R, t_hbins, t_hcells, t_howner,
+              t_round1, bytes1, t_round2, bytes2, plan.round2 ? 1 : 0, hdiffer);
   return differ ? 2 : 0;
 }

@@ -6,7 +6,10 @@ ring's build; the cell and link build of main (all P cells, the link test agains
 both ways) against this one (the rank's own cell and the cells near it, its links to them),
 time and memory per rank, with the links checked to be the same; and one trial step
 of fix vd3/balance's centroidal move (the trial owner of every atom among P moved, weighted
-generators) over all P as before against the generator bins (VD3::nearest_binned) as now.
+generators) over all P as before against the generator bins (VD3::nearest_binned) as now;
+and the rank holding only its neighbourhood's generators (vd3_genset.h): their bins, cells,
+links and owners from them alone (checked equal to all P's), and the update of the held set at
+the end of a move (round 1, round 2) against main's gather of all generators.
 The driver scale_model.cpp is compiled against src/VD3/vd3_cells.cpp and voro++ into
 build/bench.
 
@@ -31,7 +34,7 @@ EXE = REPO / "build" / "bench" / "scale_model"
 def build():
     EXE.parent.mkdir(parents=True, exist_ok=True)
     src = [REPO / "bench" / "vd3" / "scale_model.cpp", REPO / "src" / "VD3" / "vd3_cells.cpp",
-           REPO / "src" / "VD3" / "vd3_centroidal.cpp"]
+           REPO / "src" / "VD3" / "vd3_centroidal.cpp", REPO / "src" / "VD3" / "vd3_genset.cpp"]
     if EXE.exists() and all(EXE.stat().st_mtime > s.stat().st_mtime for s in src):
         return
     subprocess.run(["g++", "-O2", "-std=c++17", f"-I{REPO / 'src' / 'VD3'}",
@@ -55,7 +58,8 @@ def run(dim, P, atoms, repeat):
         else:
             for k in ("owner_all_s", "owner_ring_s", "ring_build_s", "cells_all_s",
                       "trial_all_s", "trial_bins_s", "trial_bins_build_s", "links_all_s",
-                      "cells_near_s", "links_near_s", "bins_s", "move_all_s", "move_local_s"):
+                      "cells_near_s", "links_near_s", "bins_s", "move_all_s", "move_local_s",
+                      "held_bins_s", "held_cells_s", "held_owner_s", "round1_s", "round2_s"):
                 best[k] = min(best[k], row[k])
     return best
 
@@ -99,13 +103,17 @@ def main():
               f"{r['trial_bins_build_s']:.2g} |")
     print()
     print(move_table(rows))
+    print()
+    print(held_table(rows))
     if args.md:
         Path(args.md).write_text(
             "# Scale model: one step of the centroidal move per rank (`scale_model.py`)\n\n"
             f"    build/venv/bin/python bench/vd3/scale_model.py --repeat {args.repeat} "
             f"--md bench/vd3/results/scale_move.md\n\n"
             f"{args.atoms} atoms per rank, best of {args.repeat} on a shared machine; bytes "
-            "counted, not timed (see bench/vd3/README.md).\n\n" + move_table(rows) + "\n")
+            "counted, not timed (see bench/vd3/README.md).\n\n" + move_table(rows) + "\n\n"
+            "## The generators a rank holds: main (all P) and now (its neighbourhood)\n\n"
+            + held_table(rows) + "\n")
     if args.figure:
         figure(rows, Path(args.figure))
 
@@ -116,11 +124,12 @@ def move_table(rows):
     Bytes per rank and step: as it was, an allreduce of 6 P doubles (a reduce-scatter and an
     allgather move about twice its size through every rank); now, 6 doubles of sums to every
     generator followed and 4 back from each, plus two allreduces of 4 and 2 doubles. Once per
-    move, now: the allgather of the new generators (4 doubles per rank), received by every
-    rank, because the comm still holds all P."""
+    move, on main: the allgather of the new generators (4 doubles per rank), received by every
+    rank (the comm held all P; this branch: round 1 of the held sets instead, see
+    held_table)."""
     out = ["| dim | P | move step, as it was: all P (s) | now: own step (s) | generators "
            "followed | trial owners beyond them | bytes per rank and step, as it was | now | "
-           "now, once per move: the gather of the generators |",
+           "main, once per move: the gather of the generators |",
            "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         before = 2 * 6 * r["P"] * 8
@@ -128,6 +137,28 @@ def move_table(rows):
         out.append(f"| {r['dim']} | {r['P']} | {r['move_all_s']:.3g} | {r['move_local_s']:.3g} "
                    f"| {r['follow']} | {r['local_differ']} of {r['compared']} | {before:,} | "
                    f"{now:,} | {4 * 8 * r['P']:,} |")
+    return "\n".join(out)
+
+
+def held_table(rows):
+    """per rank, main (every rank holds all P generators) against this branch (the held set
+    within R of its own, vd3_genset.h): generators held; the generator bins and the cell
+    build (own cell, near cells, geometry, links; 16 ranks' mean); the owner search of N/P
+    atoms; at the end of a move main's allgather of 4 doubles per rank against round 1 (a
+    record of 5 doubles to and from each held rank) and, when the set would shrink below what
+    the cells need, round 2 (this rank's messages as a sender). Every row checks links and
+    owners equal to all P's and round 1's set equal to the all-P selection."""
+    out = ["| dim | P | generators held: main | now | held radius | bins, main: all P (s) | "
+           "now: held (s) | cell build, main (s) | now (s) | owner search, main (s) | now (s) | "
+           "end of move, main: gather (bytes) | now: round 1 (bytes) | round 1 (s) | "
+           "round 2, when needed (s) | round 2 sent (bytes) |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append(f"| {r['dim']} | {r['P']} | {r['P']:,} | {r['held']:.0f} | {r['held_R']:.3g} | "
+                   f"{r['bins_s']:.2g} | {r['held_bins_s']:.2g} | {r['cells_near_s']:.3g} | "
+                   f"{r['held_cells_s']:.3g} | {r['owner_ring_s']:.3g} | "
+                   f"{r['held_owner_s']:.3g} | {4 * 8 * r['P']:,} | {r['round1_bytes']:,} | "
+                   f"{r['round1_s']:.2g} | {r['round2_s']:.2g} | {r['round2_bytes']:,} |")
     return "\n".join(out)
 
 
