@@ -46,6 +46,7 @@ def main():
     ap.add_argument("--methods", nargs="+", default=METHODS)
     ap.add_argument("--lattice", default="sq")
     ap.add_argument("--rows", type=int, default=strips.ROWS)
+    ap.add_argument("--out", default=str(HERE / "results"), help="folder of the tables")
     args = ap.parse_args()
     rows = []
     for case in args.cases:
@@ -69,8 +70,8 @@ def main():
                 print(json.dumps(row), flush=True)
                 rows.append(row)
     suffix = "" if args.lattice == "sq" else f"_{args.lattice}"
-    out = HERE / "results"
-    out.mkdir(exist_ok=True)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
     (out / f"strips{suffix}.json").write_text(json.dumps(rows, indent=1))
     lines = [f"# Riemann strips, {args.rows} rows, {args.lattice} lattice: CSPH default vs LAMMPS SPH",
              "", "Regenerate: `build/venv/bin/python bench/csph_verification/strips.py"

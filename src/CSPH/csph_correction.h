@@ -34,6 +34,27 @@ namespace CSPH {
 
   enum { SXX = 0, SYY, SZZ, SXY, SXZ, SYZ };
 
+  // The density rate of correction kernel. The number-density rate sum_j G (u_i - u_j) / n_i
+  // is the rate of the kernel sum at fixed h: for a linear velocity field it is -div v times
+  // tr N / (d n) (N = sum_j G r e (x) e), 0.99 on a square lattice at h = 1.6 dx, so a smooth
+  // wave loses 1 % of its density amplitude per period at every resolution. The linear-exact
+  // rate sum_j G (v_i - v_j).N^-1 e is exact there, but at a shock front it over-compresses
+  // the leading particle (a strong shock stops with a negative energy). The rate used is the
+  // number-density one plus phi times the difference, with phi = 1 - (s / SMOOTH_RATE)^2 of the
+  // relative compression rate per sound crossing of h, s = |rate| h / c (a wave of relative
+  // amplitude a and wave number k has s ~ a k h), and 0 where the two rates differ by more than
+  // SMOOTH_DIFF of the number-density one (a singular N gives 0 there: no use)
+  constexpr double SMOOTH_RATE = 0.02;
+  constexpr double SMOOTH_DIFF = 0.25;
+
+  inline double smooth_density_rate(double rate_n, double rate_c, double h, double c)
+  {
+    const double q = std::fabs(rate_n) * h / (c * SMOOTH_RATE);
+    if (!(q < 1.0) || !(std::fabs(rate_c - rate_n) <= SMOOTH_DIFF * std::fabs(rate_n)))
+      return rate_n;
+    return rate_n + (1.0 - q * q) * (rate_c - rate_n);
+  }
+
   // m^-1 of a symmetric m into out; false (out unchanged) when m is singular relative to its
   // trace (an atom with too few neighbours to span the space)
   inline bool invert_sym(const double *m, double *out)

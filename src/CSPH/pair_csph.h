@@ -87,11 +87,14 @@ class PairCSPH : public Pair {
   // beyond the impedance (hllc, exact); acoustic and impedance take Z = rho c of the particle
   // then, with correction kernel (kgc), the kernel correction matrix B = (sum_j V_j (x_j - x_i)
   // (x) grad_i W_ij)^-1 (symmetric: 3-D xx yy zz xy xz yz, 2-D xx yy xy) at offset kgc_of(d3, rho)
+  // and the inverse C = N^-1 of the number-weighted moment matrix of the own material, N =
+  // sum_j G r e (x) e, at offset kgn_of(d3, rho) (the linear-exact density rate)
   static constexpr int kgc_of(bool d3, bool rho) { return (d3 ? 9 : 5) + (rho ? (d3 ? 3 : 2) : 0); }
   static constexpr int nkgc_of(bool d3) { return d3 ? 6 : 3; }
+  static constexpr int kgn_of(bool d3, bool rho) { return kgc_of(d3, rho) + nkgc_of(d3); }
   static constexpr int ngrad_of(bool d3, bool rho, bool kgc = false)
   {
-    return kgc_of(d3, rho) + (kgc ? nkgc_of(d3) : 0);
+    return kgc_of(d3, rho) + (kgc ? 2 * nkgc_of(d3) : 0);
   }
   int ngrad;
   double *grad;
@@ -101,9 +104,10 @@ class PairCSPH : public Pair {
   // per-atom sums of the pairs (local + ghost): the density-rate sum RATE_D (continuity: dn/dt =
   // sum_j G (u_i - u_j) of the own material, turned into drho/dt with RATE_N in compute();
   // density riemann: drho/dt itself), m dE/dt, the largest relative normal speed of the atom's
-  // pairs (a maximum), and the own-material number density n = sum_j W_ij (self term added in
-  // compute())
-  enum { RATE_D = 0, RATE_E, RATE_VSIG, RATE_N, NRATE };
+  // pairs (a maximum), the own-material number density n = sum_j W_ij (self term added in
+  // compute()), and with correction kernel the linear-exact relative density rate RATE_DC =
+  // sum_j G (v_i - v_j).C_i e (= -div v for a linear v on any arrangement)
+  enum { RATE_D = 0, RATE_E, RATE_VSIG, RATE_N, RATE_DC, NRATE };
   double **rates;
   // solids (some type has strength): per atom (local + ghost) the deviatoric stress of the
   // evaluation state S xx yy zz xy xz yz, the shear impedance sqrt(G rho) (0: a fluid

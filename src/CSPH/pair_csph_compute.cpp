@@ -369,6 +369,7 @@ void PairCSPH::compute(int eflag, int vflag)
   // the virial steps and the walls tally the energy rate also without an energy equation
   const bool energy = hub->energy_equation();
   const bool ndens = !hub->summation() && !hub->density_riemann();
+  const bool kgc = ndens && kgc_active();
   const int *type = atom->type;
   for (int i = 0; i < nlocal; i++) {
     if (ndens) {
@@ -381,7 +382,15 @@ void PairCSPH::compute(int eflag, int vflag)
       } else {
         self = wnorm[type[i]][type[i]] * kself;
       }
-      drho[i] = pk[i][PRHO] * rates[i][RATE_D] / (rates[i][RATE_N] + self);
+      if (kgc) {
+        // correction kernel: the linear-exact rate where the flow is smooth (csph_correction.h)
+        const double hi = eta > 0.0 ? hatom[i] : h[type[i]][type[i]];
+        drho[i] = pk[i][PRHO] *
+            smooth_density_rate(rates[i][RATE_D] / (rates[i][RATE_N] + self), rates[i][RATE_DC],
+                                hi, pk[i][PC]);
+      } else {
+        drho[i] = pk[i][PRHO] * rates[i][RATE_D] / (rates[i][RATE_N] + self);
+      }
     } else {
       drho[i] = rates[i][RATE_D];
     }

@@ -54,7 +54,7 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
   constexpr bool CORRECTED = FLUX::CORRECTED && RECON != FIRST && !SOLID;
   constexpr int NG = ngrad_of(D3, RRHO, CORRECTED);
   constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
-  constexpr int GB = kgc_of(D3, RRHO);
+  constexpr int GB = kgc_of(D3, RRHO), GN = kgn_of(D3, RRHO);
   constexpr bool RATE = (FLAGS & F_SUMM) == 0;    // summation density: no density rate
   constexpr bool NDENS = RATE && (FLAGS & F_DRIEMANN) == 0;    // continuity: number density
   double *f0 = atom->f[0];
@@ -84,7 +84,7 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
     const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
     const double *gi = RECON != FIRST ? gf + NG * i : nullptr;
     const int mati = NDENS ? mat[itype] : -1;    // no material is -1
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0, vsi = 0.0, ndi = 0.0;
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0, vsi = 0.0, ndi = 0.0, ndci = 0.0;
     // solids: i's stress and shear impedance, its velocity gradient sum
     const double *si = SOLID ? qs0 + NQS * i : nullptr;
     double lgi[SOLID ? NVG : 1] = {};
@@ -317,7 +317,7 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
         if (D3) fzi += gw * ts[2];
         fpt = gw * (ts[0] * ws[0] + ts[1] * ws[1] + (D3 ? ts[2] * ws[2] : 0.0));
       }
-      double rate_j = 0.0, gdu = 0.0;
+      double rate_j = 0.0, gdu = 0.0, gdc = 0.0;
       if constexpr (RATE) {
         if constexpr (NDENS) {
           // continuity: pairs of one material only (a pair of two materials adds nothing)
@@ -341,6 +341,28 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
             } else {
               ndi += gdu;
             }
+            if constexpr (CORRECTED) {
+              // the linear-exact rate of the same pairs, G (v_i - v_j).C e for both (C = N^-1
+              // of each side): compute() blends it in where the flow is smooth
+              const double *ci = gi + GN, *cj = gf + NG * j + GN;
+              const double dvx = vxi - qj[PV], dvy = vyi - qj[PV + 1];
+              if constexpr (D3) {
+                const double dvz = vzi - qj[PV + 2];
+                auto rate = [&](const double *c) {
+                  return dvx * (c[0] * ex + c[3] * ey + c[4] * ez) +
+                      dvy * (c[3] * ex + c[1] * ey + c[5] * ez) +
+                      dvz * (c[4] * ex + c[5] * ey + c[2] * ez);
+                };
+                ndci += G * rate(ci);
+                gdc = G * rate(cj);
+              } else {
+                auto rate = [&](const double *c) {
+                  return dvx * (c[0] * ex + c[2] * ey) + dvy * (c[2] * ex + c[1] * ey);
+                };
+                ndci += G * rate(ci);
+                gdc = G * rate(cj);
+              }
+            }
           }
         } else {
           // density riemann: the neighbour's volume and the contact velocity
@@ -362,6 +384,7 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
         }
         double *r2j = r0 + NRATE * j;
         if (RATE) r2j[RATE_D] += NDENS ? gdu : rate_j;
+        if constexpr (CORRECTED) r2j[RATE_DC] += gdc;
         if (FLAGS & F_ENERGY) r2j[RATE_E] += fpu;
         r2j[RATE_VSIG] = app > r2j[RATE_VSIG] ? app : r2j[RATE_VSIG];
       }
@@ -371,6 +394,7 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
     fi[1] += fyi;
     if (D3) fi[2] += fzi;
     if (RATE) r0[NRATE * i + RATE_D] += NDENS ? ndi : drhoi;
+    if constexpr (CORRECTED) r0[NRATE * i + RATE_DC] += ndci;
     if (FLAGS & F_ENERGY) r0[NRATE * i + RATE_E] += dei;
     double &vs = r0[NRATE * i + RATE_VSIG];
     vs = vsi > vs ? vsi : vs;

@@ -86,6 +86,13 @@ template <int FLAGS> void PairCSPH::gradients()
         for (int a = 0; a < NB; a++) gi[GB + a] += volj * mm[a];
         if (newton || j < nlocal)
           for (int a = 0; a < NB; a++) mj[a] += voli * mm[a];
+        // the number-weighted moment matrix N of the own material (the neighbours the density
+        // rate sums over): r G e e, no volumes, so that the rate follows the positions alone
+        if (!MAT || mat[type[j]] == mati) {
+          for (int a = 0; a < NB; a++) gi[GB + NB + a] += mm[a];
+          if (newton || j < nlocal)
+            for (int a = 0; a < NB; a++) mj[NB + a] += mm[a];
+        }
       }
       if constexpr (MAT)
         if (mat[type[j]] != mati) continue;
@@ -138,7 +145,8 @@ template <int FLAGS> void PairCSPH::gradients()
 
 template <bool D3, bool RHO, bool MAT> void PairCSPH::finish_correction()
 {
-  constexpr int NG = ngrad_of(D3, RHO, true), GB = kgc_of(D3, RHO), ND = D3 ? 3 : 2;
+  constexpr int NG = ngrad_of(D3, RHO, true), GB = kgc_of(D3, RHO), GN = kgn_of(D3, RHO);
+  constexpr int ND = D3 ? 3 : 2;
   constexpr int GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
   for (int i = 0; i < atom->nlocal; i++) {
     double *g = grad + NG * i;
@@ -148,6 +156,14 @@ template <bool D3, bool RHO, bool MAT> void PairCSPH::finish_correction()
     sym_unpack(bc, ND, 1.0, m);
     const double phi = kernel_correction(m, ND, b);
     sym_pack(b, ND, bc);
+    // N in, C = N^-1 out (2-D: zz padded at the scale of xx, yy, so that the singularity test
+    // is relative to them); a singular N (too few neighbours) gives C = 0, which compute()
+    // recognises as a rate far from the number-density one and does not use
+    double *nc = g + GN, nm[6], cm[6];
+    sym_unpack(nc, ND, 0.5 * (nc[0] + nc[1]), nm);
+    if (!invert_sym(nm, cm))
+      for (int a = 0; a < 6; a++) cm[a] = 0.0;
+    sym_pack(cm, ND, nc);
     if (phi == 0.0 || MAT) continue;
     double t[3];
     sym_times(b, g, ND, t);

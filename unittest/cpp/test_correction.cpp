@@ -193,3 +193,27 @@ TEST(KernelCorrection, CompactLayoutRoundTrip)
   sym_pack(s, 2, back);
   for (int a = 0; a < 3; a++) EXPECT_EQ(back[a], c2[a]);
 }
+
+// the density rate of correction kernel: the linear-exact rate in smooth flow (weight 1 - q^2
+// of q = |rate| h / (c SMOOTH_RATE)), the number-density rate at shocks, where the two rates
+// disagree, and where the sound speed gives no scale
+TEST(KernelCorrection, SmoothDensityRateSwitch)
+{
+  const double h = 0.01, c = 1.0;
+  // smooth: |rate| h / c = 0.001, q = 0.05: almost all of the linear-exact rate
+  double rn = -0.1, rc = -0.101;
+  const double q = 0.1 * h / (c * SMOOTH_RATE);
+  EXPECT_DOUBLE_EQ(smooth_density_rate(rn, rc, h, c), rn + (1.0 - q * q) * (rc - rn));
+  // the blend is continuous at q = 1 and the number-density rate beyond it (a shock front)
+  rn = -SMOOTH_RATE * c / h;
+  EXPECT_DOUBLE_EQ(smooth_density_rate(rn, 1.01 * rn, h, c), rn);
+  EXPECT_DOUBLE_EQ(smooth_density_rate(10.0 * rn, 1.01 * 10.0 * rn, h, c), 10.0 * rn);
+  EXPECT_NEAR(smooth_density_rate(0.999 * rn, 1.01 * 0.999 * rn, h, c), 0.999 * rn, 1e-4 * std::fabs(rn));
+  // rates far apart (a singular N gives rc = 0): the number-density rate
+  EXPECT_DOUBLE_EQ(smooth_density_rate(-0.1, 0.0, h, c), -0.1);
+  EXPECT_DOUBLE_EQ(smooth_density_rate(-0.1, -0.13, h, c), -0.1);
+  // no sound speed (a cold gas): no scale, the number-density rate
+  EXPECT_DOUBLE_EQ(smooth_density_rate(-0.1, -0.101, h, 0.0), -0.1);
+  // at rest: both zero
+  EXPECT_DOUBLE_EQ(smooth_density_rate(0.0, 0.0, h, c), 0.0);
+}

@@ -12,8 +12,6 @@ the next coarser level's error, so that losing a level of accuracy fails):
 * Sod, L1(rho) particle-weighted 0.0134 / 0.0080 at 100 / 200 per unit (correction none 0.0170 /
   0.0124; LAMMPS SPH with its cut-off of 4 spacings on the same particles: 0.0129 / 0.0103);
   on the hexagonal lattice 0.0072 at 200 (correction none 0.0085)."""
-import pytest
-
 from csph_vd3.cases import smooth, strips
 
 NONE = "correction none"
@@ -70,23 +68,17 @@ def _wave(tmp_path, method, res):
     return smooth.run(method, res, cwd=tmp_path / f"{method}{res}")
 
 
-def test_simple_wave_velocity_converges_below_lammps_sph(tmp_path):
+def test_simple_wave_converges_below_lammps_sph(tmp_path):
     """The smooth isentropic simple wave (cases/smooth.py), 10 rows, t = 0.5 (shock at 1.12):
-    the velocity converges, L1(u) 3.1e-4 / 1.0e-4 at 100 / 200 per unit (order
-    1.6; correction none 2.1e-3 / 2.2e-3), below LAMMPS SPH's on the same particles (9.1e-3 at
-    200) in velocity and density."""
+    density and velocity converge at order >= 1.5 between 100 and 200 per unit, L1(rho)
+    5.0e-4 / 1.5e-4 (1.75; 5.0e-5 at 400), L1(u) 3.1e-4 / 1.0e-4 (1.6), and are below LAMMPS
+    SPH's on the same particles (8.3e-3 / 6.8e-3 and 9.1e-3 at 200). Without the smooth-flow
+    density rate the density stopped at 1.07e-3 (the number-density rate is 1 % short on the
+    square lattice, whatever the resolution; correction none: 2.2e-3 in density and velocity)."""
     coarse, fine = _wave(tmp_path, "csph", 100), _wave(tmp_path, "csph", 200)
     assert fine.l1["u"] < coarse.l1["u"] / 2 ** 1.4, (coarse.l1, fine.l1)
-    theirs = _wave(tmp_path, "lammps-sph", 200)
-    assert fine.l1["u"] < theirs.l1["u"] / 20 and fine.l1["rho"] < theirs.l1["rho"] / 4, (
-        fine.l1, theirs.l1)
-
-
-@pytest.mark.xfail(strict=True, reason=(
-    "the density of the smooth wave does not converge: L1(rho) 1.19e-3 / 1.07e-3 / 1.03e-3 at "
-    "100 / 200 / 400 per unit: the number-density rate is 1 % short of -rho div v on the "
-    "square lattice at h = 1.6 dx (tr N / (d n) = 0.99), whatever the resolution; the rates "
-    "that remove it fail strong shocks (bench/csph_verification/README.md)"))
-def test_simple_wave_density_converges(tmp_path):
-    coarse, fine = _wave(tmp_path, "csph", 100), _wave(tmp_path, "csph", 200)
     assert fine.l1["rho"] < coarse.l1["rho"] / 2 ** 1.5, (coarse.l1, fine.l1)
+    assert fine.l1["rho"] < 1.8e-4, fine.l1
+    theirs = _wave(tmp_path, "lammps-sph", 200)
+    assert fine.l1["u"] < theirs.l1["u"] / 20 and fine.l1["rho"] < theirs.l1["rho"] / 20, (
+        fine.l1, theirs.l1)
