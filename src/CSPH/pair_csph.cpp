@@ -48,7 +48,7 @@ static const char *const SOLVER_NAMES[] = {"acoustic", "impedance", "hllc", "exa
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
     comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), ngrad(ngrad_of(true, true)), grad(nullptr), pk(nullptr),
-    rates(nullptr), nmax_solid(0), qs(nullptr), vgrad(nullptr), fracture(false), nkept(0.0), fix_history(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), art_eps(ART_EPS_DEFAULT), hatom(nullptr), eta(ETA_DEFAULT),
+    nrate_comm(NRATE), rates(nullptr), nmax_solid(0), qs(nullptr), vgrad(nullptr), fracture(false), nkept(0.0), fix_history(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), art_eps(ART_EPS_DEFAULT), hatom(nullptr), eta(ETA_DEFAULT),
     eta_set(ETA_DEFAULT), h_given(false), hmin(HMIN_DEFAULT), hmax(HMAX_DEFAULT), knorm(0.0), kself(0.0),
     dimension(3)
 {

@@ -108,6 +108,7 @@ class PairCSPH : public Pair {
   // compute()), and with correction kernel the linear-exact relative density rate RATE_DC =
   // sum_j G (v_i - v_j).C_i e (= -div v for a linear v on any arrangement)
   enum { RATE_D = 0, RATE_E, RATE_VSIG, RATE_N, RATE_DC, NRATE };
+  int nrate_comm;    // the slots reverse-communicated: RATE_DC only with correction kernel
   double **rates;
   // solids (some type has strength): per atom (local + ghost) the deviatoric stress of the
   // evaluation state S xx yy zz xy xz yz, the shear impedance sqrt(G rho) (0: a fluid

@@ -38,7 +38,7 @@ int PairCSPH::pack_reverse_comm(int n, int first, double *buf)
   const double *rho = hub->rho_eval();
   for (int i = first; i < first + n; i++) {
     if (comm_mode == COMM_RATES) {
-      for (int a = 0; a < NRATE; a++) buf[m++] = rates[i][a];
+      for (int a = 0; a < nrate_comm; a++) buf[m++] = rates[i][a];
     } else if (comm_mode == COMM_RHO) {
       buf[m++] = rho[i];
     } else if (comm_mode == COMM_VGRAD) {
@@ -67,7 +67,7 @@ void PairCSPH::unpack_reverse_comm(int n, int *list, double *buf)
       rates[j][RATE_VSIG] = MAX(rates[j][RATE_VSIG], buf[m]);    // a maximum, not a sum
       m++;
       rates[j][RATE_N] += buf[m++];
-      rates[j][RATE_DC] += buf[m++];
+      if (nrate_comm > RATE_DC) rates[j][RATE_DC] += buf[m++];
     } else if (comm_mode == COMM_RHO) {
       rho[j] += buf[m++];
     } else if (comm_mode == COMM_VGRAD) {

@@ -353,7 +353,8 @@ void PairCSPH::compute(int eflag, int vflag)
 
   if (force->newton_pair) {
     comm_mode = COMM_RATES;
-    comm->reverse_comm(this, NRATE);
+    nrate_comm = kgc_active() ? NRATE : RATE_DC;
+    comm->reverse_comm(this, nrate_comm);
   }
   if (hub->strength()) {
     if (force->newton_pair) {
@@ -389,6 +390,7 @@ void PairCSPH::compute(int eflag, int vflag)
             smooth_density_rate(rates[i][RATE_D] / (rates[i][RATE_N] + self), rates[i][RATE_DC],
                                 hi, pk[i][PC]);
       } else {
+        // (rho D) / n, not rho (D / n): the uncorrected loops keep their rounding
         drho[i] = pk[i][PRHO] * rates[i][RATE_D] / (rates[i][RATE_N] + self);
       }
     } else {

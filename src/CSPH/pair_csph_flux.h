@@ -344,24 +344,19 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
             if constexpr (CORRECTED) {
               // the linear-exact rate of the same pairs, G (v_i - v_j).C e for both (C = N^-1
               // of each side): compute() blends it in where the flow is smooth
-              const double *ci = gi + GN, *cj = gf + NG * j + GN;
               const double dvx = vxi - qj[PV], dvy = vyi - qj[PV + 1];
-              if constexpr (D3) {
-                const double dvz = vzi - qj[PV + 2];
-                auto rate = [&](const double *c) {
+              const double dvz = D3 ? vzi - qj[PV + 2] : 0.0;
+              // (v_i - v_j).C e of a C in the compact layout (3-D xx yy zz xy xz yz, 2-D xx yy xy)
+              auto rate = [&](const double *c) {
+                if constexpr (D3)
                   return dvx * (c[0] * ex + c[3] * ey + c[4] * ez) +
                       dvy * (c[3] * ex + c[1] * ey + c[5] * ez) +
                       dvz * (c[4] * ex + c[5] * ey + c[2] * ez);
-                };
-                ndci += G * rate(ci);
-                gdc = G * rate(cj);
-              } else {
-                auto rate = [&](const double *c) {
+                else
                   return dvx * (c[0] * ex + c[2] * ey) + dvy * (c[2] * ex + c[1] * ey);
-                };
-                ndci += G * rate(ci);
-                gdc = G * rate(cj);
-              }
+              };
+              ndci += G * rate(gi + GN);
+              gdc = G * rate(gf + NG * j + GN);
             }
           }
         } else {

@@ -26,9 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
-from csph_vd3.cases.measure import Measurement, final_time, loop_stats, read_dump, run_input
+from csph_vd3.cases.measure import Measurement, final_time, loop_stats, run_input
 from csph_vd3.cases.methods import LammpsSPH
-from csph_vd3.cases.strips import CSPH_H, LAMMPS_SUPPORT, ROWS, csph_lines
+from csph_vd3.cases.strips import (LAMMPS_SUPPORT, ROWS, csph_lines, csph_run_lines,
+                                   final_state, l1_errors)
 
 GAMMA = 1.4
 AMPLITUDE = 0.1
@@ -134,12 +135,7 @@ def input_text(method, resolution, rows=ROWS, drift=0.0, options="", fix_options
         out.append(meth.run(T_END, 0.3 * dx / smax))
         out.append(meth.dump())
     else:
-        out.append(f"variable tnow equal time\n"
-                   f"fix stop all halt 1 v_tnow >= {T_END!r} error continue\n"
-                   "thermo 1000\nthermo_style custom step time dt cpu\nrun 10000000\n"
-                   "print \"CASE_FINAL_TIME $(time:%.17g)\"\n"
-                   "write_dump all custom final.dump id type mass x y z vx vy vz d_csph_rho "
-                   "d_csph_e d_csph_p modify sort id format float %.15g\n")
+        out.append(csph_run_lines(T_END))
     return "".join(out)
 
 
@@ -156,23 +152,13 @@ def run(method="csph", resolution=100, rows=ROWS, drift=0.0, options="", fix_opt
     text = input_text(method, resolution, rows, drift, options, fix_options)
     res, folder, pwall = run_input(text, nprocs=nprocs, cwd=folder)
     wall, steps, natoms, np_, mem = loop_stats(res.stdout)
-    d = read_dump(folder / "final.dump")
     t = final_time(res.stdout, T_END)
-    if lam:
-        st = LammpsSPH().state(d, None)
-        x, vx, m, rho, p = st["x"], st["vx"], st["m"], st["rho"], st["p"]
-    else:
-        x, vx, m, rho, p = d["x"], d["vx"], d["mass"], d["d_csph_rho"], d["d_csph_p"]
+    x, vx, m, rho, p = final_state(folder, method)
     x = x - drift * t
     u = vx - drift
     vol = m / rho
     rex, uex, pex = exact(x, t)
-
-    def l1v(f, fe):
-        return float(np.sum(vol * np.abs(f - fe)) / np.sum(vol))
-
-    errs = {"rho": l1v(rho, rex), "rho_part": float(np.mean(np.abs(rho - rex))),
-            "u": l1v(u, uex), "p": l1v(p, pex)}
+    errs = l1_errors(np.ones(len(x), bool), vol, rho, u, p, rex, uex, pex)
     name = method if lam else ("csph" + (f" {options}" if options else ""))
     o = np.argsort(np.mod(x, 1.0), kind="stable")
     return Measurement("simple_wave", name, resolution, natoms, steps, wall, errs, t,

@@ -44,6 +44,34 @@ def csph_lines(dx, options, fix_options):
             f"neighbor {float(0.5 * dx)!r} bin\nneigh_modify every 1 delay 0 check yes\n")
 
 
+def csph_run_lines(t_end):
+    """CSPH's run to t_end (adaptive step, stopped by fix halt) and its final dump."""
+    return (f"variable tnow equal time\n"
+            f"fix stop all halt 1 v_tnow >= {float(t_end)!r} error continue\n"
+            "thermo 1000\nthermo_style custom step time dt cpu\nrun 10000000\n"
+            "print \"CASE_FINAL_TIME $(time:%.17g)\"\n"
+            "write_dump all custom final.dump id type mass x y z vx vy vz d_csph_rho "
+            "d_csph_e d_csph_p modify sort id format float %.15g\n")
+
+
+def final_state(folder, method):
+    """(x, vx, m, rho, p) of the final dump of `method` ('csph' or 'lammps-sph')."""
+    d = read_dump(Path(folder) / "final.dump")
+    if method == "lammps-sph":
+        st = LammpsSPH().state(d, None)
+        return st["x"], st["vx"], st["m"], st["rho"], st["p"]
+    return d["x"], d["vx"], d["mass"], d["d_csph_rho"], d["d_csph_p"]
+
+
+def l1_errors(w, vol, rho, u, p, rex, uex, pex):
+    """L1 over the particles selected by w: rho, u, p volume-weighted, rho_part the mean."""
+    def l1v(f, fe):
+        return float(np.sum(vol[w] * np.abs(f[w] - fe[w])) / np.sum(vol[w]))
+
+    return {"rho": l1v(rho, rex), "rho_part": float(np.mean(np.abs(rho[w] - rex[w]))),
+            "u": l1v(u, uex), "p": l1v(p, pex)}
+
+
 def input_text(case, method, resolution, rows=ROWS, lattice="sq", drift=0.0, options="",
                fix_options=""):
     """LAMMPS input of `case` (key of riemann_problems.RIEMANN) for `method` ('csph' or 'lammps-sph')."""
@@ -100,12 +128,7 @@ def input_text(case, method, resolution, rows=ROWS, lattice="sq", drift=0.0, opt
         out.append(meth.run(spec.t_end, 0.3 * dx / (R.max_signal_speed(spec) + abs(drift))))
         out.append(meth.dump())
     else:
-        out.append(f"variable tnow equal time\n"
-                   f"fix stop all halt 1 v_tnow >= {float(spec.t_end)!r} error continue\n"
-                   "thermo 1000\nthermo_style custom step time dt cpu\nrun 10000000\n"
-                   "print \"CASE_FINAL_TIME $(time:%.17g)\"\n"
-                   "write_dump all custom final.dump id type mass x y z vx vy vz d_csph_rho "
-                   "d_csph_e d_csph_p modify sort id format float %.15g\n")
+        out.append(csph_run_lines(spec.t_end))
     return "".join(out)
 
 
@@ -119,13 +142,8 @@ def run(case, method="csph", resolution=100, rows=ROWS, lattice="sq", drift=0.0,
         Path(cwd).mkdir(parents=True, exist_ok=True)
     res, folder, pwall = run_input(text, nprocs=nprocs, cwd=cwd)
     wall, steps, natoms, np_, mem = loop_stats(res.stdout)
-    d = read_dump(folder / "final.dump")
     t = final_time(res.stdout, spec.t_end)
-    if method == "lammps-sph":
-        st = LammpsSPH().state(d, None)
-        x, vx, m, rho, p = st["x"], st["vx"], st["m"], st["rho"], st["p"]
-    else:
-        x, vx, m, rho, p = d["x"], d["vx"], d["mass"], d["d_csph_rho"], d["d_csph_p"]
+    x, vx, m, rho, p = final_state(folder, method)
     x = x - drift * t
     o = np.argsort(x, kind="stable")
     x, u, rho, p, vol = x[o], vx[o] - drift, rho[o], p[o], (m / rho)[o]
@@ -133,12 +151,7 @@ def run(case, method="csph", resolution=100, rows=ROWS, lattice="sq", drift=0.0,
     lo, hi = spec.window
     lo, hi = lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo)
     w = (x >= lo) & (x <= hi)
-
-    def l1v(f, fe):
-        return float(np.sum(vol[w] * np.abs(f[w] - fe[w])) / np.sum(vol[w]))
-
-    errs = {"rho": l1v(rho, rex), "rho_part": float(np.mean(np.abs(rho[w] - rex[w]))),
-            "u": l1v(u, uex), "p": l1v(p, pex)}
+    errs = l1_errors(w, vol, rho, u, p, rex, uex, pex)
     name = method if method == "lammps-sph" else ("csph" + (f" {options}" if options else ""))
     return Measurement(case, name, resolution, natoms, steps, wall, errs, t, nprocs=np_,
                        process_wall=pwall, memory_mb=mem,
