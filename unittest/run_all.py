@@ -38,12 +38,25 @@ def junit_counts(xml: Path):
     return tests - bad - skipped, bad
 
 
+def pytest_workers() -> int:
+    """pytest-xdist workers of layer 1: CSPH_VD3_TEST_WORKERS, else one per core up to 4."""
+    env = os.environ.get("CSPH_VD3_TEST_WORKERS", "")
+    if env:
+        return max(1, int(env))
+    return max(1, min(4, os.cpu_count() or 1))
+
+
 def layer_pytest(select):
     xml = RESULTS / "pytest.xml"
     cmd = [sys.executable, "-m", "pytest", "-q", "-rfE", str(REPO / "unittest" / "python"),
            f"--junitxml={xml}", "-p", "no:cacheprovider"]
     if select:
         cmd += ["-k", select]
+    workers = pytest_workers()
+    if workers > 1:
+        # most tests run one serial LAMMPS process: two at a time fill both cores of a 2-core
+        # machine (the mpirun tests oversubscribe anyway; no test asserts on wall time)
+        cmd += ["-n", str(workers)]
     rc = subprocess.run(cmd, cwd=REPO, env=run_env()).returncode
     if rc == 5:  # no tests collected is a failure of the suite, not a pass
         return 0, 1

@@ -79,7 +79,9 @@ def main():
              "L1(rho) on the case window less 5 % at each end (simple_wave: the whole period); "
              "vol = volume-weighted, part = particle-weighted; wall = LAMMPS loop time (s, "
              "serial, one run of the table).", ""]
-    for case in args.cases:
+    # a case none of whose rows ran (the simple wave on the hexagonal lattice) gets no section
+    cases = [c for c in args.cases if any(r["case"] == c for r in rows)]
+    for case in cases:
         lines += [f"## {case}", "",
                   "| method | per unit | particles | steps | wall s | L1 rho vol | L1 rho part | L1 u | L1 p |",
                   "|---|---|---|---|---|---|---|---|---|"]
@@ -101,8 +103,8 @@ def main():
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, axes = plt.subplots(1, len(args.cases), figsize=(4 * len(args.cases), 3.6))
-        for ax, case in zip(np.atleast_1d(axes), args.cases):
+        fig, axes = plt.subplots(1, len(cases), figsize=(4 * len(cases), 3.6))
+        for ax, case in zip(np.atleast_1d(axes), cases):
             for meth, mk in zip(args.methods, "os^"):
                 sel = sorted([r for r in rows if r["case"] == case and r["method"] == meth
                               and "error" not in r], key=lambda r: r["resolution"])
