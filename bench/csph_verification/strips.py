@@ -28,7 +28,9 @@ CASES = ["sod", "123", "blast_left", "collision", "simple_wave"]
 METHODS = ["csph", "lammps-sph"]
 # method names of the table: extra pair_style options of a CSPH variant ("csph-none": the
 # default without the kernel correction of pair_style csph)
-VARIANTS = {"csph-none": ("csph", "correction none"), "csph-kernel": ("csph", "correction kernel")}
+VARIANTS = {"csph-none": ("csph", "correction none"), "csph-kernel": ("csph", "correction kernel"),
+            "csph-uniaxial": ("csph", "h adaptive 1.6 expansion uniaxial"),
+            "csph-none-uniaxial": ("csph", "correction none h adaptive 1.6 expansion uniaxial")}
 
 
 def order(rows, key):

@@ -23,6 +23,7 @@ namespace CSPH {
   struct SmoothingLength {
     double eta = 0.0;         // h = eta (m/rho)^(1/d) within [hmin, hmax] x the pair_coeff h; 0 = fixed h
     double hmin = 1.0, hmax = 2.0;    // factors of the pair_coeff h (h adaptive)
+    bool uniaxial = false;    // growth beyond the pair_coeff h as if the expansion were uniaxial
     int dimension = 3;
     std::vector<double> h;    // per type: the pair_coeff h of the type with itself
 
@@ -31,11 +32,25 @@ namespace CSPH {
     // eta (m/rho)^(1/d) within [hmin, hmax] times the pair_coeff h. The lower bound keeps the
     // kernel consistent under one-dimensional compression: a shock that compresses 6x along x
     // leaves the spacing across it unchanged, and an h shrunk by sqrt(6) would sample the rows
-    // across the shock at 1.5 h (sum_j V_j G x_j^2/r = 1.16 along, 0.29 across, instead of 1)
+    // across the shock at 1.5 h (sum_j V_j G x_j^2/r = 1.16 along, 0.29 across, instead of 1).
+    // Growth (expansion uniaxial; isotropic is the default): above the pair_coeff h, h grows
+    // with the volume, h = h0 (hv/h0)^d, not with its d-th root. In a one-dimensional expansion (a rarefaction, the
+    // side of a contact that was released) the spacing grows along one axis only, by the full
+    // volume ratio, and an h that grows by the d-th root of it leaves the kernel with ~1 spacing
+    // along that axis: the Sod strip's released gas (spacing 2.35x along x) then sits at a
+    // density 2.5 % above the exact one at every resolution. The uniaxial rule is the worst case
+    // of the spacing, so the kernel keeps >= eta spacings in every direction; an isotropic
+    // expansion only gets more neighbours than it needs (up to hmax). Not the default: h then
+    // follows the density twice as steeply, which smooths a smooth wave more (the simple wave's
+    // L1 +50 % at 400 per unit) and makes a hot periodic blast far more sensitive to round-off.
     double h_particle(int t, double m, double rho) const
     {
       if (eta <= 0.0) return h[t];
-      const double hv = eta * (dimension == 3 ? std::cbrt(m / rho) : std::sqrt(m / rho));
+      double hv = eta * (dimension == 3 ? std::cbrt(m / rho) : std::sqrt(m / rho));
+      if (uniaxial && hv > h[t]) {
+        const double r = hv / h[t];
+        hv = h[t] * (dimension == 3 ? r * r * r : r * r);
+      }
       const double lo = hmin * h[t], hi = hmax * h[t];
       return hv < lo ? lo : (hv > hi ? hi : hv);
     }

@@ -6,7 +6,7 @@
 ------------------------------------------------------------------------- */
 
 // pair_style csph [kernel wendland/c2|wendland/c4|cubic] [solver acoustic|impedance|hllc]
-//                 [order 1|2] [limiter minmod|vanleer] [h fixed|adaptive eta [hmin a] [hmax b]]
+//                 [order 1|2] [limiter minmod|vanleer] [h fixed|adaptive eta [hmin a] [hmax b] [expansion uniaxial|isotropic]]
 //                 [artificial_stress eps] [wall face coord ...]
 // pair_coeff I J h
 //
@@ -49,7 +49,7 @@ PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
     comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), ngrad(ngrad_of(true, true)), grad(nullptr), pk(nullptr),
     nrate_comm(NRATE), rates(nullptr), nmax_solid(0), qs(nullptr), vgrad(nullptr), fracture(false), nkept(0.0), fix_history(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), art_eps(ART_EPS_DEFAULT), hatom(nullptr), eta(ETA_DEFAULT),
-    eta_set(ETA_DEFAULT), h_given(false), hmin(HMIN_DEFAULT), hmax(HMAX_DEFAULT), knorm(0.0), kself(0.0),
+    eta_set(ETA_DEFAULT), h_given(false), hmin(HMIN_DEFAULT), hmax(HMAX_DEFAULT), expansion(EXPAND_ISOTROPIC), knorm(0.0), kself(0.0),
     dimension(3)
 {
   restartinfo = 1;
@@ -124,6 +124,7 @@ void PairCSPH::settings(int narg, char **arg)
   h_given = false;
   hmin = HMIN_DEFAULT;
   hmax = HMAX_DEFAULT;
+  expansion = EXPAND_ISOTROPIC;
   art_eps = ART_EPS_DEFAULT;
   correct_kernel = true;    // the default at order 2 (fluids); order 1 has no gradient pass
   correction_given = false;
@@ -163,12 +164,25 @@ void PairCSPH::settings(int narg, char **arg)
         eta_set = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
         if (!(eta_set > 0.0)) error->all(FLERR, iarg + 2, "Pair csph h adaptive eta must be > 0");
         iarg++;
-        // optional bounds, factors of the pair_coeff h
+        // optional bounds, factors of the pair_coeff h, and the growth rule
         while (iarg + 2 < narg &&
-               (strcmp(arg[iarg + 2], "hmin") == 0 || strcmp(arg[iarg + 2], "hmax") == 0)) {
+               (strcmp(arg[iarg + 2], "hmin") == 0 || strcmp(arg[iarg + 2], "hmax") == 0 ||
+                strcmp(arg[iarg + 2], "expansion") == 0)) {
           if (iarg + 3 >= narg)
             utils::missing_cmd_args(FLERR, std::string("pair_style csph h adaptive ") + arg[iarg + 2],
                                     error);
+          if (strcmp(arg[iarg + 2], "expansion") == 0) {
+            if (strcmp(arg[iarg + 3], "uniaxial") == 0)
+              expansion = EXPAND_UNIAXIAL;
+            else if (strcmp(arg[iarg + 3], "isotropic") == 0)
+              expansion = EXPAND_ISOTROPIC;
+            else
+              error->all(FLERR, iarg + 3,
+                         "Pair csph h adaptive expansion must be uniaxial or isotropic, not {}",
+                         arg[iarg + 3]);
+            iarg += 2;
+            continue;
+          }
           const double v = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
           if (strcmp(arg[iarg + 2], "hmin") == 0) {
             if (!(v > 0.0))
@@ -287,6 +301,7 @@ void PairCSPH::init_style()
   hrule.eta = eta;
   hrule.hmin = hmin;
   hrule.hmax = hmax;
+  hrule.uniaxial = expansion == EXPAND_UNIAXIAL;
   hrule.dimension = dimension;
   hrule.h.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; t++) hrule.h[t] = h[t][t];
@@ -349,6 +364,7 @@ void PairCSPH::write_restart_settings(FILE *fp)
     fwrite(&w.side, sizeof(int), 1, fp);
     fwrite(&w.coord, sizeof(double), 1, fp);
   }
+  fwrite(&expansion, sizeof(int), 1, fp);
 }
 
 void PairCSPH::read_restart_settings(FILE *fp)
@@ -393,6 +409,8 @@ void PairCSPH::read_restart_settings(FILE *fp)
     MPI_Bcast(&w.side, 1, MPI_INT, 0, world);
     MPI_Bcast(&w.coord, 1, MPI_DOUBLE, 0, world);
   }
+  if (comm->me == 0) utils::sfread(FLERR, &expansion, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&expansion, 1, MPI_INT, 0, world);
 }
 
 void PairCSPH::write_restart(FILE *fp)

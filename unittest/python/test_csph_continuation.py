@@ -61,6 +61,8 @@ CASES = [
     ("density summation", "solver hllc order 1"),
     ("density summation adaptive no", "solver acoustic order 2 limiter vanleer"),
     ("", "solver hllc order 2 limiter vanleer correction kernel"),
+    # the h rule is a restart setting too (the gas expands: h grows above the pair_coeff h)
+    ("", "h adaptive 1.6 expansion uniaxial"),
 ]
 
 

@@ -49,6 +49,9 @@ def test_good_input_runs(run):
     ("csph wall xmid 0.0", "wall face must be xlo, xhi, ylo, yhi, zlo or zhi, not xmid"),
     ("csph h sometimes", "Unknown pair csph h option sometimes"),
     ("csph correction shepard", "Unknown pair csph correction shepard (none, kernel)"),
+    ("csph h adaptive 1.6 expansion radial",
+     "Pair csph h adaptive expansion must be uniaxial or isotropic, not radial"),
+    ("csph h adaptive 1.6 expansion", "Illegal pair_style csph h adaptive expansion command"),
 ])
 def test_bad_pair_keyword(run, style, needle):
     out = fails(run, inp(pair=f"pair_style {style}\npair_coeff * * 0.15\n"), needle)

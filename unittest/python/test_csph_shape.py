@@ -101,7 +101,8 @@ info fixes
                      ("eos", "csph/eos")], fixes
 
 
-def test_compute_atom_uses_hub_table_and_rule(run, tmp_path):
+@pytest.mark.parametrize("expansion", ["", "expansion uniaxial"])
+def test_compute_atom_uses_hub_table_and_rule(run, tmp_path, expansion):
     text = """
 units lj
 dimension 2
@@ -121,7 +122,7 @@ fix eos2 all csph/eos 2 stiffened/gas 1.6 0.5
 set type 1 d_csph_rho 1.0
 set type 2 d_csph_rho 2.0
 set group all d_csph_e 2.5
-pair_style csph h adaptive 1.2
+pair_style csph h adaptive 1.2 EXPANSION
 pair_coeff 1 1 1.3
 pair_coeff 2 2 1.1
 compute a all csph/atom rho e p c h
@@ -129,7 +130,7 @@ dump d all custom 10 dump.txt id type mass c_a[*]
 dump_modify d sort id format float %.17g
 run 10
 """
-    res = run(text, cwd=tmp_path)
+    res = run(text.replace("EXPANSION", expansion), cwd=tmp_path)
     assert res.ok, res.stdout[-2000:]
     lines = (tmp_path / "dump.txt").read_text().splitlines()
     start = max(i for i, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS")) + 1
@@ -141,5 +142,10 @@ run 10
     assert np.allclose(p, p_ref, rtol=1e-14, atol=0.0)
     assert np.allclose(c, np.sqrt(g * (p_ref + pinf) / rho), rtol=1e-14, atol=0.0)
     # the rule of csph_smoothing.h: eta (m/rho)^(1/2) within [hmin, hmax] (1, 2) x pair_coeff h
+    # (expansion uniaxial: above the pair_coeff h it grows with the volume, h0 (hv/h0)^2)
     htype = np.where(typ == 1, 1.3, 1.1)
-    assert np.allclose(h, np.clip(1.2 * np.sqrt(m / rho), htype, 2.0 * htype), rtol=1e-14, atol=0.0)
+    hv = 1.2 * np.sqrt(m / rho)
+    if expansion:
+        assert np.any(hv > htype) and np.any(hv < htype)    # both branches of the rule are used
+        hv = np.where(hv > htype, htype * (hv / htype) ** 2, hv)
+    assert np.allclose(h, np.clip(hv, htype, 2.0 * htype), rtol=1e-14, atol=0.0)
