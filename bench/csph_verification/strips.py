@@ -48,6 +48,8 @@ def main():
     ap.add_argument("--methods", nargs="+", default=METHODS)
     ap.add_argument("--lattice", default="sq")
     ap.add_argument("--rows", type=int, default=strips.ROWS)
+    ap.add_argument("--dim", type=int, default=2, choices=(2, 3),
+                    help="3: slabs of rows x rows (simple cubic), periodic in y and z")
     ap.add_argument("--out", default=str(HERE / "results"), help="folder of the tables")
     args = ap.parse_args()
     rows = []
@@ -57,12 +59,12 @@ def main():
                 try:
                     base, opts = VARIANTS.get(meth, (meth, ""))
                     if case == "simple_wave":
-                        if args.lattice != "sq":
+                        if args.lattice != "sq" or args.dim != 2:
                             continue    # the wave's particles are placed by its own rule
                         m = smooth.run(base, res, rows=args.rows, options=opts)
                     else:
                         m = strips.run(case, base, res, rows=args.rows, lattice=args.lattice,
-                                       options=opts)
+                                       options=opts, dim=args.dim)
                     row = {"case": case, "method": meth, "resolution": res,
                            "particles": m.particles, "steps": m.steps, "wall_s": m.wall,
                            "L1_rho": m.l1["rho"], "L1_rho_part": m.l1["rho_part"],
@@ -71,13 +73,14 @@ def main():
                     row = {"case": case, "method": meth, "resolution": res, "error": str(err)[-300:]}
                 print(json.dumps(row), flush=True)
                 rows.append(row)
-    suffix = "" if args.lattice == "sq" else f"_{args.lattice}"
+    suffix = ("" if args.lattice == "sq" else f"_{args.lattice}") + ("_3d" if args.dim == 3 else "")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / f"strips{suffix}.json").write_text(json.dumps(rows, indent=1))
-    lines = [f"# Riemann strips, {args.rows} rows, {args.lattice} lattice: CSPH default vs LAMMPS SPH",
-             "", "Regenerate: `build/venv/bin/python bench/csph_verification/strips.py"
-             + (f" --lattice {args.lattice}" if args.lattice != "sq" else "") + "`.",
+    shape = f"{args.rows} x {args.rows} rows (3-D slab)" if args.dim == 3 else f"{args.rows} rows"
+    lines = [f"# Riemann strips, {shape}, {args.lattice} lattice: CSPH default vs LAMMPS SPH",
+             "", "Regenerate: `build/venv/bin/python bench/csph_verification/strips.py "
+             + " ".join(sys.argv[1:]) + "`.",
              "L1(rho) on the case window less 5 % at each end (simple_wave: the whole period); "
              "vol = volume-weighted, part = particle-weighted; wall = LAMMPS loop time (s, "
              "serial, one run of the table).", ""]
@@ -95,7 +98,8 @@ def main():
                              f"{r['L1_u']:.4g} | {r['L1_p']:.4g} |")
             for r in rows:
                 if r["case"] == case and r["method"] == meth and "error" in r:
-                    lines.append(f"| {meth} | {r['resolution']} | failed: {r['error'][-120:]} |||||||")
+                    why = " ".join(r["error"][-120:].split())    # one table row
+                    lines.append(f"| {meth} | {r['resolution']} | failed: {why} |||||||")
             ov, op = order(sel, "L1_rho"), order(sel, "L1_rho_part")
             if ov is not None:
                 lines.append(f"| {meth} | order (two finest) | | | | {ov:.2f} | {op:.2f} | | |")

@@ -73,14 +73,20 @@ def l1_errors(w, vol, rho, u, p, rex, uex, pex):
 
 
 def input_text(case, method, resolution, rows=ROWS, lattice="sq", drift=0.0, options="",
-               fix_options=""):
-    """LAMMPS input of `case` (key of riemann_problems.RIEMANN) for `method` ('csph' or 'lammps-sph')."""
+               fix_options="", dim=2):
+    """LAMMPS input of `case` (key of riemann_problems.RIEMANN) for `method` ('csph' or 'lammps-sph');
+    dim 3: a slab of rows x rows aligned rows (simple cubic lattice, periodic in y and z)."""
     spec = R.RIEMANN[case]
     xlo, xhi, dx = R.geometry(spec, resolution, 6.0)
     xlo -= abs(drift) * spec.t_end
     xhi += abs(drift) * spec.t_end
     g = spec.gamma
-    if lattice == "hex":
+    if dim == 3:
+        if lattice != "sq":
+            raise ValueError(f"lattice {lattice!r}: the 3-D slabs are simple cubic (sq)")
+        width = rows * dx
+        lat = f"lattice sc {float(dx ** -3)!r} origin 0.5 0.5 0.5\n"
+    elif lattice == "hex":
         # rows dy = sqrt(3)/2 a apart, every other one shifted by a/2; area per particle dx^2
         a = float(dx * np.sqrt(2.0 / np.sqrt(3.0)))
         dy = float(a * np.sqrt(3.0) / 2.0)
@@ -95,18 +101,19 @@ def input_text(case, method, resolution, rows=ROWS, lattice="sq", drift=0.0, opt
         lat = f"lattice sq {float(dx ** -2)!r} origin 0.5 0.5 0.0\n"
     else:
         raise ValueError(f"lattice {lattice!r}: sq or hex")
-    mass = {1: spec.left.rho * dx ** 2, 2: spec.right.rho * dx ** 2}
+    mass = {1: spec.left.rho * dx ** dim, 2: spec.right.rho * dx ** dim}
     lam = method == "lammps-sph"
     if lam:
         meth = LammpsSPH()
-        fixl, pairl = "", meth.physics(dx, LAMMPS_SUPPORT, 2)
+        fixl, pairl = "", meth.physics(dx, LAMMPS_SUPPORT, dim)
     elif method == "csph":
         fixl, pairl = csph_lines(dx, options, fix_options)
     else:
         raise ValueError(f"method {method!r}: csph or lammps-sph")
-    out = [f"units lj\ndimension 2\natom_style {'sph' if lam else 'atomic'}\nboundary s p p\n",
+    zlo, zhi = (0.0, width) if dim == 3 else (-0.5 * dx, 0.5 * dx)
+    out = [f"units lj\ndimension {dim}\natom_style {'sph' if lam else 'atomic'}\nboundary s p p\n",
            f"region box block {float(xlo)!r} {float(xhi)!r} 0.0 {float(width)!r} "
-           f"{float(-0.5 * dx)!r} {float(0.5 * dx)!r} units box\n",
+           f"{float(zlo)!r} {float(zhi)!r} units box\n",
            "create_box 2 box\n", lat, "create_atoms 1 box\n",
            f"region right block {float(spec.x0)!r} EDGE EDGE EDGE EDGE EDGE units box\n"
            "set region right type 2\n",
@@ -123,6 +130,10 @@ def input_text(case, method, resolution, rows=ROWS, lattice="sq", drift=0.0, opt
     if not lam:
         out.append(f"fix eos all csph/eos 1*2 ideal/gas {float(g)!r}\n")
     out.append(pairl)
+    if dim == 3:
+        # CSPH's cut-off is 2 hmax h = 6.4 spacings: ~1100 neighbours in 3-D at rest, 6 times
+        # as many in the left blast's shocked shell
+        out.append("neigh_modify one 20000 page 400000\n")
     out.append("fix quasi1d all setforce NULL 0.0 0.0\n")
     if lam:
         out.append(meth.run(spec.t_end, 0.3 * dx / (R.max_signal_speed(spec) + abs(drift))))
@@ -133,11 +144,11 @@ def input_text(case, method, resolution, rows=ROWS, lattice="sq", drift=0.0, opt
 
 
 def run(case, method="csph", resolution=100, rows=ROWS, lattice="sq", drift=0.0, options="",
-        fix_options="", nprocs=1, cwd=None) -> Measurement:
+        fix_options="", nprocs=1, cwd=None, dim=2) -> Measurement:
     """Run and measure one strip; Measurement.l1 has 'rho' (volume-weighted), 'rho_part'
     (particle-weighted), 'u', 'p' (volume-weighted); extra: rho_max in the window."""
     spec = R.RIEMANN[case]
-    text = input_text(case, method, resolution, rows, lattice, drift, options, fix_options)
+    text = input_text(case, method, resolution, rows, lattice, drift, options, fix_options, dim)
     if cwd is not None:
         Path(cwd).mkdir(parents=True, exist_ok=True)
     res, folder, pwall = run_input(text, nprocs=nprocs, cwd=cwd)
@@ -156,7 +167,7 @@ def run(case, method="csph", resolution=100, rows=ROWS, lattice="sq", drift=0.0,
     return Measurement(case, name, resolution, natoms, steps, wall, errs, t, nprocs=np_,
                        process_wall=pwall, memory_mb=mem,
                        extra={"rho_max": float(rho[w].max()), "lattice": lattice, "rows": rows,
-                              "drift": drift},
+                              "drift": drift, "dim": dim},
                        profile={"x": x, "rho": rho, "u": u, "p": p, "rho_ex": rex})
 
 
