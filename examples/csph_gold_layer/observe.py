@@ -9,12 +9,13 @@ Measured from the y-averaged pressure profiles (bins of dx along x, every `every
 the frame of the sample (X = x + u0 t is a particle's initial position ahead of the shock):
 * the front of a wave is the foremost bin above half of the estimated pressure of that wave;
 * incident shock: Us from a line fit of the front through the PMMA ahead of the layer
-  (X from 2 d to xa - d), its pressure the mean over 2 d behind the front (from 0.5 d) there;
+  (X from 3 d to xa - d), its pressure the mean over 0.5 d to 1.5 d behind the front there;
 * layer: the shock's mean speed through it, H / (t(xb) - t(xa)), the times at which the front
   crosses the floor xa and the exit face xb (linear interpolation between records);
 * transmitted shock: Us from a line fit of the front through the PMMA behind the layer (X from
-  xb + d to the end of the run), its pressure the mean over 2 d behind the front (from 0.5 d)
-  over those records.
+  xb + 2 d, where the averaging window behind it has left the layer, to the end of the run),
+  its pressure the mean over 0.5 d to 1.5 d behind the front over those records (the first
+  plateau: the reverberations in the layer raise the pressure further behind).
 The estimate (csph_vd3.exact.mixture.layer_match): the layer as a homogeneous gold-PMMA
 mixture at the packing fraction of the lattice (gold particles / particles in xa <= x <= xb),
 additive volumes at equal pressure, 1-D impedance match in and out of the layer.
@@ -65,8 +66,8 @@ def front(X, p, thr):
 
 
 def behind(X, p, xf, d):
-    """Mean pressure over 0.5 d .. 2.5 d behind the front xf (bins with particles)."""
-    sel = (X > xf - 2.5 * d) & (X < xf - 0.5 * d)
+    """Mean pressure over 0.5 d .. 1.5 d behind the front xf (bins with particles)."""
+    sel = (X > xf - 1.5 * d) & (X < xf - 0.5 * d)
     return float(np.mean(p[sel])) if sel.any() else np.nan
 
 
@@ -112,12 +113,17 @@ def main():
             fr[k][i] = front(X, np.where(n > 0, p, 0.0), v)
             pb[k][i] = behind(X[n > 0], p[n > 0], fr[k][i], d)
 
-    us1, sel1 = fit_speed(t, fr["inc"], 2 * d, xa - d)
+    us1, sel1 = fit_speed(t, fr["inc"], 3 * d, xa - d)
     p1 = float(np.mean(pb["inc"][sel1])) if sel1.any() else np.nan
     ta, tb = crossing(t, fr["lay"], xa), crossing(t, fr["lay"], xb)
     us2 = (xb - xa) / (tb - ta)
-    us3, sel3 = fit_speed(t, fr["tr"], xb + d, lx)
+    us3, sel3 = fit_speed(t, fr["tr"], xb + 2 * d, lx)
     p3 = float(np.mean(pb["tr"][sel3])) if sel3.any() else np.nan
+    # the transmitted front over the two halves of its window: the reverberations in the layer
+    # catch up with it and speed it up
+    mid = 0.5 * (xb + 2 * d + np.nanmax(fr["tr"]))
+    us3a, _ = fit_speed(t, fr["tr"], xb + 2 * d, mid)
+    us3b, _ = fit_speed(t, fr["tr"], mid, lx)
 
     def line(name, val, ref, unit, note, scale=1.0):
         print(f"GOLD {name} {val / scale:.4g} {unit} reference {ref / scale:.4g} {unit} ({note}) "
@@ -133,13 +139,15 @@ def main():
     line("transmitted shock speed", us3, est["Us3"], "m/s",
          f"PMMA Hugoniot at the released mixture's up {est['u3']:.0f} m/s")
     line("transmitted pressure", p3, est["P3"], "GPa", "impedance match out of the mixture", 1e9)
+    print(f"GOLD transmitted front speed {us3a:.0f} m/s over X = {(xb + 2 * d) * 1e6:.0f}-{mid * 1e6:.0f} um, "
+          f"{us3b:.0f} m/s over {mid * 1e6:.0f}-{np.nanmax(fr['tr']) * 1e6:.0f} um")
     print(f"GOLD estimate at the geometric packing fraction: layer shock speed {est_geo['Us2']:.1f} m/s, "
           f"transmitted {est_geo['Us3']:.1f} m/s, {est_geo['P3'] / 1e9:.3f} GPa")
     rt = re.search(r"^GOLD_END time (\S+) steps (\d+) particles \d+ run time (\S+) s", text, re.M)
     if rt:
         nsteps, wall = int(rt.group(2)), float(rt.group(3))
         print(f"GOLD run time {wall:.2f} s ({nsteps} steps, {1e6 * wall / (nsteps * npart):.2f} us "
-              f"per particle-step summed over ranks: multiply by the rank count)")
+              f"of wall time per particle-step; times the rank count for core time)")
 
     fig, ax = figures.axes((7.5, 4.2))
     for i in range(0, len(steps), max(1, len(steps) // 8)):

@@ -53,6 +53,10 @@ SCENES = {
                        "cylinder cavitates and fragments under the pair fracture rule rho0/1.1: "
                        "fragments, rms radial speed vs the energy balance", "WIRE",
                        "plot_wire.py", observe="observe.py"),
+    "csph_gold_layer": Scene("csph_gold_layer", "a shock (PMMA at 1 km/s onto a rigid wall) through a "
+                             "ballistically deposited layer of 9 um gold disks: shock speed in the layer, "
+                             "transmitted shock speed and pressure vs the mixture-Hugoniot estimate",
+                             "GOLD", "plot_gold_layer.py", observe="observe.py"),
     "md_to_sph": Scene("md_to_sph", "MD-to-SPH workflow: EAM copper Hugoniot (fix nphug) and cavitation "
                        "density by MD, fitted c0 s Gamma0 and f vs published, a CSPH flyer plate "
                        "with them", "MD2SPH", "plot_md_to_sph.py", "run_md_to_sph.py"),
