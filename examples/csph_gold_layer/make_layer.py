@@ -22,13 +22,17 @@ def main(argv=None):
     ap.add_argument("--width-d", type=float, default=10.0, help="periodic width W in diameters (10)")
     ap.add_argument("--height-d", type=float, default=4.0, help="layer height H in diameters (4)")
     ap.add_argument("--seed", type=int, default=1, help="random seed (1)")
+    ap.add_argument("--radius-factor", type=float, default=1.0,
+                    help="gold disks of this fraction of the deposited diameter (1: touching disks; "
+                         "< 1 opens a gap of PMMA at every contact)")
     ap.add_argument("--out", default="layer.lmp")
     a = ap.parse_args(argv)
     d, w, h = a.d, a.width_d * a.d, a.height_d * a.d
     c = ballistic_deposition(d, w, h, a.seed)
-    phi = band_fraction(c, d, w, 0.0, h)
+    phi = band_fraction(c, d, w, 0.0, h) * a.radius_factor ** 2
     lines = [f"# gold layer by ballistic deposition (csph_vd3.packing): {len(c)} disks of d = {d:g} m,",
-             f"# width {w:g} m periodic in y, height {h:g} m, seed {a.seed}; area fraction {phi:.4f} in",
+             f"# width {w:g} m periodic in y, height {h:g} m, seed {a.seed}, drawn at {a.radius_factor:g} of"
+             f" the diameter; area fraction {phi:.4f} in",
              "# 0 <= x - xa <= H (geometric). Written by: "
              + " ".join(["make_layer.py"] + (argv if argv is not None else sys.argv[1:])),
              f"variable        d equal {d:.10g}",
@@ -44,7 +48,8 @@ def main(argv=None):
                 continue
             name = f"au{k + 1}" + {0.0: "", w: "p", -w: "m"}[shift]
             names.append(name)
-            lines.append(f"region          {name} cylinder z $(v_xa+{x:.10g}) {yy:.10g} $(0.5*v_d) -1.0 1.0 units box")
+            lines.append(f"region          {name} cylinder z $(v_xa+{x:.10g}) {yy:.10g} "
+                         f"$({0.5 * a.radius_factor:.10g}*v_d) -1.0 1.0 units box")
     lines.append("region          gold union " + str(len(names)) + " " + " ".join(names))
     with open(a.out, "w") as f:
         f.write("\n".join(lines) + "\n")
