@@ -11,7 +11,8 @@ the frame of the sample (X = x + u0 t is a particle's initial position ahead of 
 * incident shock: Us from a line fit of the front through the PMMA ahead of the layer
   (X from 3 d to xa - d), its pressure the mean over 0.5 d to 1.5 d behind the front there;
 * layer: the shock's mean speed through it, H / (t(xb) - t(xa)), the times at which the front
-  crosses the floor xa and the exit face xb (linear interpolation between records);
+  crosses the floor xa and the exit face xb (linear interpolation between records), and its
+  speed over each diameter of depth;
 * transmitted shock: Us from a line fit of the front through the PMMA behind the layer (X from
   xb + 2 d, where the averaging window behind it has left the layer, to the end of the run),
   its pressure the mean over 0.5 d to 1.5 d behind the front over those records (the first
@@ -117,6 +118,10 @@ def main():
     p1 = float(np.mean(pb["inc"][sel1])) if sel1.any() else np.nan
     ta, tb = crossing(t, fr["lay"], xa), crossing(t, fr["lay"], xb)
     us2 = (xb - xa) / (tb - ta)
+    # the front's speed over each diameter of depth into the layer
+    depth = np.arange(0.0, (xb - xa) / d + 1e-9, 1.0)
+    tk = [crossing(t, fr["lay"], xa + k * d) for k in depth]
+    us2k = [d / (b - a) for a, b in zip(tk[:-1], tk[1:])]
     us3, sel3 = fit_speed(t, fr["tr"], xb + 2 * d, lx)
     p3 = float(np.mean(pb["tr"][sel3])) if sel3.any() else np.nan
     # the transmitted front over the two halves of its window: the reverberations in the layer
@@ -136,6 +141,8 @@ def main():
     line("incident pressure", p1, est["P1"], "GPa", "rho0 Us up", 1e9)
     line("layer shock speed", us2, est["Us2"], "m/s",
          f"mixture Hugoniot at the matched {est['P2'] / 1e9:.2f} GPa, up {est['u2']:.0f} m/s")
+    print("GOLD layer front speed by depth " + " ".join(f"{v:.0f}" for v in us2k)
+          + " m/s (over each diameter from the floor)")
     line("transmitted shock speed", us3, est["Us3"], "m/s",
          f"PMMA Hugoniot at the released mixture's up {est['u3']:.0f} m/s")
     line("transmitted pressure", p3, est["P3"], "GPa", "impedance match out of the mixture", 1e9)
