@@ -44,6 +44,12 @@ def test_mixture_limits():
     # weak shocks travel at Wood's sound speed
     m = Mixture((AU, PMMA), (0.43, 0.57))
     assert m.hugoniot_us(1e5) == pytest.approx(m.wood_speed(), rel=1e-3)
+    # with Gamma0 = 0 the pressure depends on the density alone: a second shock stays on the
+    # principal Hugoniot; with Gamma0 > 0 two shocks heat less than one to the same pressure
+    # (closer to the isentrope), so they compress more
+    cold = MieGruneisen(1185.0, 2572.0, 1.536, 0.0)
+    assert cold.second_shock_v(cold.shocked(1000.0), 12e9) == pytest.approx(cold.hugoniot_v(12e9), rel=1e-9)
+    assert PMMA.second_shock_v(PMMA.shocked(1000.0), 12e9) < PMMA.hugoniot_v(12e9)
     # a layer of the medium itself transmits the shock unchanged
     r = layer_match(PMMA, same, 1000.0)
     assert r["P2"] == pytest.approx(r["P1"], rel=1e-6) and r["P3"] == pytest.approx(r["P1"], rel=1e-6)
