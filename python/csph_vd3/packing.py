@@ -1,7 +1,7 @@
 """Packings of equal disks in a 2-D strip periodic in y, for scenes with a layer of particles.
 
 ballistic_deposition(): random sequential ballistic deposition with sticking on first contact
-(Vold's ballistic aggregate, off-lattice): each disk falls along -x from a uniformly random y
+(off-lattice): each disk falls along -x from a uniformly random y
 onto the floor x = 0 and stops where it first touches the floor or a disk already down; it
 neither rolls nor moves afterwards. The packing fraction is an outcome of the process (a porous
 layer with shadowed voids), not an input.
@@ -34,7 +34,7 @@ def _drop_heights(ys, centres, d, width):
 def ballistic_deposition(d, width, height, seed=1, max_disks=100000):
     """Deposit disks of diameter d in a strip of the given width (periodic in y) until no further
     disk could come to rest with its centre at or below `height` (the stopping height is above it
-    at every y); return the centres (x, y) of the disks whose centre is at or below `height`, in the
+    at every y of a grid d/40 apart); return the centres (x, y) of the disks whose centre is at or below `height`, in the
     order they were deposited, as an (n, 2) array. The layer is then complete up to `height`."""
     if d <= 0 or width < d or height < 0.5 * d:
         raise ValueError("need d > 0, width >= d and height >= d/2")
