@@ -144,7 +144,8 @@ def layer_match(medium, mixture, u0):
     else:
         p2 = _bisect(lambda p: mixture.hugoniot_up(p) - (2.0 * u0 - medium.hugoniot_up(p)), 0.0, p1)
     u2 = mixture.hugoniot_up(p2)
-    # exit face: mixture (p2, u2) releases along the mirror of its Hugoniot into the medium at rest
+    # exit face: the mixture (p2, u2) releases into the medium at rest (or is recompressed, if the
+    # medium is the stiffer) along the mirror of its Hugoniot about u2
     p3 = _bisect(lambda p: medium.hugoniot_up(p) - (2.0 * u2 - mixture.hugoniot_up(p)), 0.0, 4.0 * p2)
     u3 = medium.hugoniot_up(p3)
     return {"P1": p1, "u1": u0, "Us1": medium.c0 + medium.s * u0,
