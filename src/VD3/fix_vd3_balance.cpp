@@ -168,6 +168,7 @@ FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
   vector_atom = nullptr;
   comref[0] = comref[1] = comref[2] = 0.0;
   drift[0] = drift[1] = drift[2] = 0.0;
+  movebox = 0;
   mystats[0] = mystats[1] = mystats[2] = 0.0;
 
   MPI_Comm_dup(world, &gridcomm);
@@ -294,6 +295,12 @@ void FixVD3Balance::setup_moves(std::vector<double> &frac, const std::vector<dou
 void FixVD3Balance::setup_pre_neighbor()
 {
   after_exchange();
+  if (!movebox) {
+    // the box the drift of the first move starts from (box_drift())
+    const VD3::Box &box = vd3()->box();
+    for (int k = 0; k < 3; k++) movelo[k] = box.lo[k], moveprd[k] = box.prd[k];
+    movebox = 1;
+  }
   snapshot();
   if (measure != TIME) {
     const double mine = local_load();
@@ -464,6 +471,7 @@ void FixVD3Balance::rebalance()
   const int nprocs = comm->nprocs;
   const VD3::Box &box = c->box();
   const VD3::Cell &cell = c->cell();
+  box_drift();
 
   // my load, the drift of my matter and the offset of my atoms' centroid from my generator
   // (stored near it or one box length up) in one gather: every rank then moves every
@@ -510,6 +518,27 @@ void FixVD3Balance::rebalance()
   pending = 1;
   nrebalance += 1.0;
   cost += platform::walltime() - t0;
+}
+
+/* ----------------------------------------------------------------------
+   the generators are stored in box fractions, so a box change since the last move
+   (shrink-wrapped boundaries, fix deform) has already moved mine with the box; the flow term
+   is to take it where my matter went: take that box motion off the drift, so that with
+   flow 1 (sigma 0) the generator moves by the drift alone (Lagrangian cells)
+------------------------------------------------------------------------- */
+
+void FixVD3Balance::box_drift()
+{
+  CommVD3 *c = vd3();
+  const VD3::Box &box = c->box();
+  const double *g = c->cell().g;
+  if (movebox)
+    for (int k = 0; k < 3; k++) {
+      const double f = (g[k] - box.lo[k]) / box.prd[k];
+      drift[k] -= f * (box.prd[k] - moveprd[k]) + box.lo[k] - movelo[k];
+    }
+  for (int k = 0; k < 3; k++) movelo[k] = box.lo[k], moveprd[k] = box.prd[k];
+  movebox = 1;
 }
 
 /* ----------------------------------------------------------------------

@@ -90,6 +90,10 @@ class FixVD3Balance : public Fix {
 
   double comref[3];       // mean position of my atoms after the last exchange
   double drift[3];        // accumulated motion of my cell's centre of mass
+  // the box at the last shift move: a box change since moved the generators (box fractions)
+  double movelo[3], moveprd[3];
+  int movebox;            // movelo/moveprd set
+  void box_drift();
   double imbalance;       // max/mean load at the last measurement
   double migrated;        // atoms moved by the exchange after the last rebalance
   double ghostmax, ghostsum, nlocalmin, nlocalmax;

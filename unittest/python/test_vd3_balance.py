@@ -264,3 +264,52 @@ fix bal all vd3/balance 100 sigma 0.7 load count scale distance gain 0.5 iterati
     n = len(read_tags(tmp_path / "tags.dump")[0])
     for snap in read_tags(tmp_path / "tags.dump"):
         assert snap == list(range(1, n + 1))
+
+
+# free particles (no forces) drifting at a constant velocity through a box that follows them
+# (shrink-wrapped in x) or stands (fixed, wide enough): the matter of every cell moves by v t
+DRIFT = """units lj
+atom_style atomic
+dimension 2
+boundary BOUNDS p p
+lattice sq 0.8
+region box block XLO XHI 0 10 -0.5 0.5
+create_box 1 box
+region slab block 0 20 0 10 -0.5 0.5
+create_atoms 1 region slab
+mass 1 1.0
+pair_style zero 2.5
+pair_coeff * *
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check no
+velocity all set 1.0 0.0 0.0 units box
+fix 1 all nve
+fix 2 all enforce2d
+timestep 0.005
+vd3
+fix b all vd3/balance 100 sigma 0 cells cells.txt
+run 400
+"""
+
+
+@pytest.mark.parametrize("bounds", ["s", "f"])
+def test_sigma0_generators_follow_the_matter_when_the_box_moves(run, tmp_path, bounds):
+    # sigma 0 (flow 1): the generators move by the drift of their matter. The generators are
+    # stored in box fractions, so a shrink-wrapped box that moves with the slab moves them too;
+    # that motion was added to the drift (generators at 2 v t after time t), now it is taken off.
+    # A move sees the box of the previous reneighbouring (here one step old): the cells written
+    # after it, in the new box, are ahead by the box's motion over that step, v dt (not summed
+    # over the moves)
+    from csph_vd3.vd3_cellfile import read_cells
+    xlo, xhi = ("0", "20") if bounds == "s" else ("-1", "40")
+    deck = DRIFT.replace("BOUNDS", bounds).replace("XLO", xlo).replace("XHI", xhi)
+    res = run(deck, nprocs=2, cwd=tmp_path)
+    assert res.ok, res.stdout[-3000:] + res.stderr[-2000:]
+    snaps = read_cells(tmp_path / "cells.txt")
+    first, last = min(snaps), max(snaps)
+    assert last == 400
+    vdt = 1.0 * 0.005
+    vt, lag = vdt * (last - first), (vdt if bounds == "s" else 0.0)
+    for a, b in zip(snaps[first], snaps[last]):
+        assert b["g"][0] - a["g"][0] == pytest.approx(vt + lag, abs=1e-9), (bounds, a["g"], b["g"])
+        assert b["g"][1] == pytest.approx(a["g"][1], abs=1e-9)
