@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from csph_vd3.paths import BENCH_OUT, BUILD
+from csph_vd3.run_stats import LOOP, STAT    # (variants.py reads them as rb.STAT, rb.LOOP)
 from csph_vd3.runner import run_lammps
 
 SCRATCH = BUILD / "bench-runs" / "vd3"  # run folders of the vd3 bench scripts (ignored build/)
@@ -42,8 +43,6 @@ TARGET = "vd3grid"    # the one setting checked against rcb (neigh) in both prob
 STEADY = 6    # 'after the start': intervals of 100 steps from step 600 on
 PROBLEMS = ["expand", "blast"]
 
-STAT = re.compile(r"^(Nlocal|Nghost):\s+(\S+) ave\s+(\S+) max\s+(\S+) min", re.M)
-LOOP = re.compile(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps", re.M)
 SECTION = re.compile(r"^(Pair|Neigh|Comm|Modify)\s+\|\s*(\S+)\s*\|\s*(\S+)\s*\|\s*(\S+)", re.M)
 
 

@@ -18,6 +18,7 @@ import re
 from pathlib import Path
 
 from csph_vd3.paths import BENCH_OUT, BUILD
+from csph_vd3.run_stats import STAT
 from csph_vd3.runner import run_lammps
 
 DECK = (Path(__file__).resolve().parent / "in.vd3_tin_static").read_text()
@@ -25,7 +26,6 @@ OUT = Path(__file__).resolve().parent / "results"
 FIGURES = BENCH_OUT / "vd3"
 DX = 1.0e-3
 
-HIST = re.compile(r"^(Nlocal|Nghost|Neighs):\s+(\S+) ave\s+(\S+) max\s+(\S+) min", re.M)
 FWD = re.compile(r"vd3 stats: forward comm messages per rank (\S+) mean (\d+) max")
 
 
@@ -40,7 +40,7 @@ def bunched(nprocs, nx, seed=3):
 def measure(text):
     """the last Nlocal/Nghost/Neighs lines of text and the forward messages after it"""
     out = {}
-    for name, ave, most, least in HIST.findall(text):
+    for name, ave, most, least in STAT.findall(text):
         out[name] = (float(ave), float(most), float(least))
     fwd = FWD.findall(text)
     row = {"work_mean": out["Neighs"][0], "work_max": out["Neighs"][1],

@@ -135,7 +135,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scene", nargs="?", help="run this scene at its default size instead (see --list)")
     ap.add_argument("--list", action="store_true", help="list the scenes and exit")
-    ap.add_argument("--np", type=int, default=1, help="MPI ranks of a scene run (default 1)")
+    ap.add_argument("--np", type=int, help="MPI ranks of a scene run (default: the scene's, 1 for most)")
     ap.add_argument("--var", nargs=2, action="append", metavar=("NAME", "VALUE"), default=[],
                     help="-var NAME VALUE for a scene run (e.g. --var res 80)")
     ap.add_argument("--out", type=Path, default=BUILD / "main_job", help="output folder (default build/main_job)")
@@ -151,7 +151,9 @@ def main(argv=None):
         return 0
     if args.scene:
         if args.scene != "shock_tube":
-            return run_named_scene(args.scene, args.np, dict(args.var) or None, args.out / args.scene)
+            from csph_vd3.scenes import SCENES
+            nprocs = args.np or (SCENES[args.scene].nprocs if args.scene in SCENES else 1)
+            return run_named_scene(args.scene, nprocs, dict(args.var) or None, args.out / args.scene)
     results = [run_lammps_sph(args.out / "lammps_sph")]
     results[0]["l1"] = l1_profile(results[0]["x"], results[0]["rho"], results[0]["u"], results[0]["p"],
                                   exact, WINDOW, results[0]["volume"])

@@ -30,6 +30,7 @@ class Scene:
     # TAG lines join the input's) and writes its figures, run in the scene's folder with the log
     # as its argument (so it is not also the plot script)
     observe: str = ""
+    nprocs: int = 1    # the ranks of `./run.sh SCENE` without --np (the driver's --np)
 
 
 # the shock tube is the main job itself (./run.sh with no scene); these are the example scenes
@@ -56,6 +57,10 @@ SCENES = {
     "md_to_sph": Scene("md_to_sph", "MD-to-SPH workflow: EAM copper Hugoniot (fix nphug) and cavitation "
                        "density by MD, fitted c0 s Gamma0 and f vs published, a CSPH flyer plate "
                        "with them", "MD2SPH", "plot_md_to_sph.py", "run_md_to_sph.py"),
+    "csph_jet_vd3": Scene("csph_jet_vd3", "jets from a rough shocked tin surface under static, VD3 "
+                          "Lagrangian (sigma 0) and VD3 balanced decompositions: work per rank on 8 "
+                          "ranks, time per step on 2, speed-up vs the ideal max/mean", "JETVD3",
+                          "plot_jet_vd3.py", "run_jet_vd3.py", nprocs=2),
     "csph_sedov": Scene("csph_sedov", "2-D Sedov-Taylor blast (gamma 1.4): shock radius vs the exact "
                         "R(t) = xi0 (E t^2/rho0)^(1/4)", "SEDOV"),
 }

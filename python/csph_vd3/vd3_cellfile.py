@@ -91,20 +91,19 @@ def hull(points):
     return np.array(lower[:-1] + upper[:-1])
 
 
-def plot(cells, out, dump=None, box=None, title=None):
-    import matplotlib
-    matplotlib.use("Agg")
+def draw(ax, cells, dump=None, box=None, title=None, size=2):
+    """Draw the cells (one colour per rank, generators as +) over the particles of `dump`
+    (read_dump(), coloured by owner) on the matplotlib axes `ax`."""
     import matplotlib.pyplot as plt
     from matplotlib.patches import Polygon
 
-    fig, ax = plt.subplots(figsize=(7, 7))
     cmap = plt.get_cmap("tab10" if len(cells) <= 10 else "tab20")
     if dump is not None:
         lo, hi, cols = dump
         box = (lo, hi)
         owner = next((cols[c] for c in cols if c.startswith(("f_", "c_"))), None)
         colour = [cmap(int(o) % cmap.N) for o in owner] if owner is not None else "k"
-        ax.scatter(cols["x"], cols["y"], s=2, c=colour, linewidths=0)
+        ax.scatter(cols["x"], cols["y"], s=size, c=colour, linewidths=0)
     if box is None:
         allv = np.vstack([c["verts"] for c in cells if len(c["verts"])])
         box = (allv.min(axis=0), allv.max(axis=0))
@@ -130,6 +129,15 @@ def plot(cells, out, dump=None, box=None, title=None):
     ax.set_ylim(lo[1], hi[1])
     ax.set_aspect("equal")
     ax.set_title(title or "vd3 cells")
+
+
+def plot(cells, out, dump=None, box=None, title=None):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 7))
+    draw(ax, cells, dump, box, title)
     fig.tight_layout()
     fig.savefig(out, dpi=100)
     plt.close(fig)
