@@ -40,9 +40,13 @@ def cells_figure(data: dict, png: Path):
             draw(ax, cells.get(step, []), dump, title=f"{decomp}, step {step}", size=0.6)
             ax.set_xlabel("x (m)")
             ax.tick_params(labelsize=6)
+            ax.locator_params(nbins=4)
     fig.tight_layout()
-    fig.savefig(png, dpi=90)
+    fig.savefig(png, dpi=70)
     plt.close(fig)
+    # a palette of 64 colours (ten ranks' and the lines'): a quarter of the bytes
+    from PIL import Image
+    Image.open(png).convert("RGB").quantize(64).save(png, optimize=True)
 
 
 def work_figure(data: dict, png: Path):
@@ -50,11 +54,13 @@ def work_figure(data: dict, png: Path):
     fig, ax = plt.subplots(1, 3, figsize=(14, 4))
     cost = data["cost_pair_step"]
     for decomp, w in data["work"].items():
-        s = np.array(w["step"])
-        ax[0].plot(s, np.array(w["pairs_max"]) / np.array(w["pairs_mean"]), "o-", label=decomp)
-        ax[1].plot(s, 1e3 * cost * np.array(w["pairs_max"]), "o-", label=decomp)
+        # the chunks of a full length (the last, cut by the end time, may be a few steps)
+        keep = np.array(w["steps"]) == int(data["variables"]["chunk"])
+        s = np.array(w["step"])[keep]
+        ax[0].plot(s, (np.array(w["pairs_max"]) / np.array(w["pairs_mean"]))[keep], "o-", label=decomp)
+        ax[1].plot(s, 1e3 * cost * np.array(w["pairs_max"])[keep], "o-", label=decomp)
         t = data["timed"][decomp]
-        ax[2].plot(t["step"], 1e3 * np.array(t["loop"]) / np.array(t["steps"]), "o-", label=decomp)
+        ax[2].plot(s, 1e3 * (np.array(t["loop"]) / np.array(t["steps"]))[keep], "o-", label=decomp)
     ax[0].set_ylabel(f"pairs per rank, max/mean ({data['work_np']} ranks)")
     ax[1].set_ylabel(f"estimated time per step (ms, {data['work_np']} ranks)")
     ax[2].set_ylabel(f"measured time per step (ms, {data['np']} ranks)")

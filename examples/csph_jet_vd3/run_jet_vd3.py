@@ -12,8 +12,9 @@ work of pair csph; owned particles, Nlocal), max/mean over the ranks, weighted b
 steps. Estimated time per step on the work ranks: the pairs of the busiest rank times the cost
 of a pair-step measured on the real ranks (static run: its loop time over its steps times the
 pairs of its busiest rank). Measured time per step: the loop time of the real-rank run over its
-steps. Prints JETVD3 lines per decomposition and the speed-ups of the VD3 runs over static against
-the ideal one (static's max/mean work), writes DIR/jet_vd3.json (read by plot_jet_vd3.py)."""
+steps (with --repeat N the runs are made N times in turn and each chunk's least loop time
+kept). Prints JETVD3 lines per decomposition and the speed-ups of the VD3 runs over static
+against the ideal one (static's max/mean work), writes DIR/jet_vd3.json (read by plot_jet_vd3.py)."""
 import argparse
 import json
 import sys
@@ -77,6 +78,9 @@ def main(argv=None):
     ap.add_argument("--var", nargs=2, action="append", metavar=("NAME", "VALUE"), default=[],
                     help="-var NAME VALUE of in.csph_jet_vd3 (over the default size)")
     ap.add_argument("--decomps", nargs="+", default=list(DECOMPS), choices=DECOMPS)
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="timed runs of each decomposition, in turn; per chunk the least loop time "
+                         "is kept (the one least slowed by other jobs on the machine; default 1)")
     args = ap.parse_args(argv)
     if args.np < 2:
         sys.exit("run_jet_vd3: --np must be at least 2 (on one rank the decompositions are the same)")
@@ -85,7 +89,14 @@ def main(argv=None):
     work, timed = {}, {}
     for d in args.decomps:
         work[d] = run(d, args.work_np, variables, args.out / f"{d}_np{args.work_np}", dump=True)
-        timed[d] = run(d, args.np, variables, args.out / f"{d}_np{args.np}", dump=False)
+    for k in range(args.repeat):
+        for d in args.decomps:
+            t = run(d, args.np, variables, args.out / f"{d}_np{args.np}", dump=False)
+            if d in timed:
+                # the same chunks every time (the thermo does not depend on the timing)
+                t["loop"] = [min(a, b) for a, b in zip(timed[d]["loop"], t["loop"])]
+                t["loop_total"] = sum(t["loop"])
+            timed[d] = t
     runtime = time.perf_counter() - t0
 
     # cost of one pair-step of the busiest rank on the real ranks (the static run, else the first)
@@ -100,7 +111,7 @@ def main(argv=None):
               f"{w['pairs_max'][-1] / w['pairs_mean'][-1]:.3f}) estimated time per step "
               f"{1e3 * w['est_step']:.2f} ms on {args.work_np} ranks")
         print(f"JETVD3 {d} time per step {1e3 * t['step_time']:.2f} ms measured on {args.np} ranks "
-              f"(loop time {t['loop_total']:.2f} s, {t['nsteps']} steps; work imbalance "
+              f"(loop time {t['loop_total']:.2f} s, {t['nsteps']} steps, least of {args.repeat} per chunk; work imbalance "
               f"{t['imbalance_pairs']:.3f})")
     ideal_w = work.get("static", {}).get("imbalance_pairs")
     ideal_t = timed.get("static", {}).get("imbalance_pairs")
@@ -119,8 +130,8 @@ def main(argv=None):
     first = work[args.decomps[0]]
     print(f"JETVD3 particles {first['particles']} steps {first['nsteps']} variables "
           + " ".join(f"{k} {v}" for k, v in variables.items()))
-    print(f"JETVD3 run time {runtime:.1f} s ({2 * len(args.decomps)} runs: {args.work_np} and "
-          f"{args.np} ranks)")
+    print(f"JETVD3 run time {runtime:.1f} s ({(1 + args.repeat) * len(args.decomps)} runs: "
+          f"{args.work_np} and {args.np} ranks)")
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "jet_vd3.json").write_text(json.dumps(
         {"variables": variables, "work_np": args.work_np, "np": args.np, "cost_pair_step": cost,
