@@ -78,6 +78,8 @@ def main(argv=None):
     ap.add_argument("--var", nargs=2, action="append", metavar=("NAME", "VALUE"), default=[],
                     help="-var NAME VALUE of in.csph_jet_vd3 (over the default size)")
     ap.add_argument("--decomps", nargs="+", default=list(DECOMPS), choices=DECOMPS)
+    ap.add_argument("--no-dump", action="store_true",
+                    help="no owner dumps and cells files in the work runs (large runs; no figures)")
     ap.add_argument("--repeat", type=int, default=1,
                     help="timed runs of each decomposition, in turn; per chunk the least loop time "
                          "is kept (the one least slowed by other jobs on the machine; default 1)")
@@ -88,7 +90,7 @@ def main(argv=None):
     t0 = time.perf_counter()
     work, timed = {}, {}
     for d in args.decomps:
-        work[d] = run(d, args.work_np, variables, args.out / f"{d}_np{args.work_np}", dump=True)
+        work[d] = run(d, args.work_np, variables, args.out / f"{d}_np{args.work_np}", dump=not args.no_dump)
     for k in range(args.repeat):
         for d in args.decomps:
             t = run(d, args.np, variables, args.out / f"{d}_np{args.np}", dump=False)

@@ -1,8 +1,8 @@
-"""The jet scene (examples/csph_jet_vd3) at the input's own short default (1 700 particles, 161
+"""The jet scene (examples/csph_jet_vd3) at the input's own short default (1 706 particles, 160
 steps to 20 ns after breakout, a few seconds) on 4 ranks, static (comm brick) and VD3 balanced:
 the decomposition must not change the physics (thermo equal to brick to the printed 10 digits:
 measured identical), no particle is lost, and balancing lowers the work imbalance (step-weighted
-max/mean neighbour pairs per rank; measured 1.200 static, 1.128 balanced, 1.140 Lagrangian)."""
+max/mean neighbour pairs per rank; measured 1.174 static, 1.126 balanced, 1.139 Lagrangian)."""
 import sys
 
 import pytest
