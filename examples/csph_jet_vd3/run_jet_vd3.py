@@ -123,9 +123,14 @@ def main(argv=None):
                 continue
             est = work["static"]["est_step"] / work[d]["est_step"]
             meas = timed["static"]["step_time"] / timed[d]["step_time"]
+            # the same from the particles per rank: with adaptive h every particle has about the
+            # same number of interacting neighbours, while the list holds more pairs in dense matter
+            est_n = weighted(work["static"], "atoms_max") / weighted(work[d], "atoms_max")
             print(f"JETVD3 {d} speed-up estimated {est:.3f} over static on {args.work_np} ranks (max "
-                  f"pairs per rank) reference {ideal_w:.3f} (ideal: static's max/mean pairs; the "
-                  f"seed's several-fold at 64 ranks is qualitative) difference {est - ideal_w:+.3f}")
+                  f"pairs per rank; by max particles {est_n:.3f}, ideal "
+                  f"{work['static']['imbalance_atoms']:.3f}) reference {ideal_w:.3f} (ideal: static's "
+                  f"max/mean pairs; the seed's several-fold at 64 ranks is qualitative) difference "
+                  f"{est - ideal_w:+.3f}")
             print(f"JETVD3 {d} speed-up measured {meas:.3f} over static on {args.np} ranks (loop "
                   f"time per step) reference {ideal_t:.3f} (ideal: static's max/mean pairs on "
                   f"{args.np} ranks) difference {meas - ideal_t:+.3f}")
