@@ -56,6 +56,10 @@ SCENES = {
     "md_to_sph": Scene("md_to_sph", "MD-to-SPH workflow: EAM copper Hugoniot (fix nphug) and cavitation "
                        "density by MD, fitted c0 s Gamma0 and f vs published, a CSPH flyer plate "
                        "with them", "MD2SPH", "plot_md_to_sph.py", "run_md_to_sph.py"),
+    "csph_suspension": Scene("csph_suspension", "a piston shock (Ms 2.54) from a gas into a suspension of "
+                             "water disks (phi 0.05, eta 0.75): reflected pressure, transmitted front speed "
+                             "and relaxation length vs the dusty-gas estimates, the run without particles",
+                             "SUSP", "plot_suspension.py", observe="observe.py"),
     "csph_sedov": Scene("csph_sedov", "2-D Sedov-Taylor blast (gamma 1.4): shock radius vs the exact "
                         "R(t) = xi0 (E t^2/rho0)^(1/4)", "SEDOV"),
 }

@@ -1,0 +1,28 @@
+"""The suspension scene (examples/csph_suspension, ./run.sh csph_suspension) at the size of its
+quick regression input (2.5 SPH particles per diameter, 16 d of gas, 32 d of suspension, 150 ns
+after arrival; 3 600 particles, both cases, ~10 s): two materials (ideal gas, Tait water disks)
+on one lattice, the piston shock in the gas-only run on its exact speed, a reflected shock from
+the suspension near the equilibrium dusty-gas estimate and above the incident pressure, and a
+transmitted front slower than the incident shock."""
+from csph_vd3 import scenes
+
+QUICK = {"res": 2, "L1": 16, "Ls": 32, "tafter": 1.5e-7, "nprof": 20, "dump": 0}
+
+
+def test_suspension_scene():
+    r = scenes.run_scene("csph_suspension", nprocs=1, variables=QUICK, timeout=600)
+    assert r["ok"], r["stdout"][-3000:] + r["stderr"][-2000:]
+    print("\n" + "\n".join(r["lines"]))
+    setup = next(ln for ln in r["lines"] if ln.startswith("SUSP case 1 particles"))
+    assert "disks 24 of 5 SPH particles" in setup and "phi 0.05000" in setup
+    speed, ref = r["gas-only shock speed"]
+    assert abs(ref - 851.5) < 0.1                  # piston 600 m/s into gas at 334.7 m/s
+    assert abs(speed / ref - 1.0) < 0.03
+    p_refl, p3 = r["reflected pressure"]
+    assert abs(p3 - 51.41) < 0.01                  # equilibrium mixture; the incident is 41.36 MPa
+    assert p_refl > 1.1 * 41.36                    # the suspension reflects a shock
+    assert abs(p_refl / p3 - 1.0) < 0.15
+    front, u_eq = r["transmitted front speed"]
+    assert abs(u_eq - 753.4) < 0.1
+    assert front < 0.97 * ref                      # the particles slow the transmitted shock
+    assert front > 0.97 * u_eq                     # a frozen front ahead of the equilibrium shock
