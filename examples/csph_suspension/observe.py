@@ -25,9 +25,9 @@ from csph_vd3.exact import dusty_gas as dg
 from csph_vd3.runner import parse_thermo
 
 HERE = Path.cwd()
-# drag coefficient of a circular cylinder in cross-flow, subcritical Reynolds number
-# (F. M. White, Fluid Mechanics, Table 7.2: 1.2); the frozen relative flow is near Mach 1, where it
-# is higher (README)
+# drag coefficient of a rigid circular cylinder in cross-flow at subcritical Reynolds numbers,
+# the textbook value (e.g. F. M. White, Fluid Mechanics, ch. 7); the frozen relative flow here is
+# near Mach 1 and the disks are liquid (README): the run's own C_d is fitted and printed
 CD = 1.2
 
 
@@ -123,7 +123,7 @@ def main():
     gas1 = dg.Suspension(mat["rho_g"], mat["p_g"], g)
     inc = dg.shock_from_piston(gas1, up)
     t_a = x0 / inc["U"]
-    runs = {c: Run(c, blocks[k], up) for k, c in enumerate(cases)}
+    runs = {c: Run(c, blocks[k], up) for k, c in enumerate(cases) if k < len(blocks)}
     res = {}
     if 0 in runs:
         r0 = runs[0]
@@ -175,18 +175,29 @@ def main():
           f"(1-4 d before the face, {1e9 * (t_a + 0.5 * (t_end_w - t_a)):.0f}-{1e9 * t_end_w:.0f} ns; "
           f"first {1e9 * 0.15 * (t_end_w - t_a):.0f} ns after arrival: {p_early / 1e6:.3f})")
 
-    # the transmitted front: the foot of the frozen shock, its speed over the last 40 % of the run
+    # the transmitted front: the foot of the frozen shock.  Its speed before the piston's
+    # re-reflection reaches the face (driven by the contact of the reflection: the equilibrium
+    # shock of u3), and over the last 30 % of the run (the gap between the piston and the face
+    # has closed: the equilibrium shock the piston drives into the suspension)
     fronts = []
     for k in range(len(r1.t)):
         f = r1.frame(k)
         fronts.append(front(f, mix.p + 0.25 * (inc["p"] - mix.p)))
     fronts = np.array(fronts)
-    late = r1.t >= t_a + 0.6 * (r1.t[-1] - t_a)
-    um = fit_speed(r1.t[late], fronts[late])
+    early = (r1.t >= t_a + 0.2 * (t_end_w - t_a)) & (r1.t <= t_end_w)
+    um = fit_speed(r1.t[early], fronts[early])
     print(f"SUSP transmitted front speed {um:.1f} m/s reference {tr['U']:.1f} (equilibrium shock of "
           f"the reflection's contact, u3 {u3:.1f} m/s; frozen at arrival: the incident "
           f"{inc['U']:.1f}) difference {100 * (um / tr['U'] - 1):.2f} % (over "
-          f"{1e9 * r1.t[late][0]:.0f}-{1e9 * r1.t[-1]:.0f} ns)")
+          f"{1e9 * r1.t[early][0]:.0f}-{1e9 * r1.t[early][-1]:.0f} ns)")
+    late = r1.t >= r1.t[-1] - 0.3 * (r1.t[-1] - t_a)
+    piston = dg.shock_from_piston(mix, up)
+    if late.sum() >= 2 and r1.t[late][0] > t_end_w:
+        ul = fit_speed(r1.t[late], fronts[late])
+        print(f"SUSP late front speed {ul:.1f} m/s reference {piston['U']:.1f} (equilibrium shock "
+              f"of the piston, {up:g} m/s, into the suspension: {piston['p'] / 1e6:.2f} MPa) "
+              f"difference {100 * (ul / piston['U'] - 1):.2f} % (over "
+              f"{1e9 * r1.t[late][0]:.0f}-{1e9 * r1.t[-1]:.0f} ns)")
 
     # the relaxation zone behind the front at the analysis time (the last profile before the
     # piston's re-reflection reaches the face), per bin of one diameter
@@ -239,7 +250,7 @@ def main():
           f"first 2 d of the suspension; its velocity {uback:.1f} m/s, u3 {u3:.1f})")
     if "gas" in res:
         xs0, f0 = res["gas"]
-        xg = xs0[int(np.argmin(abs(runs[0].t - r1.t[k_an])))]
+        xg = np.interp(r1.t[k_an], runs[0].t, xs0)
         print(f"SUSP profile change front position {1e6 * (xf - x0):.1f} um past the face's start "
               f"reference {1e6 * (xg - x0):.1f} (gas only, same time) difference "
               f"{1e6 * (xf - xg):.1f} um; pressure behind: {pback / 1e6:.2f} MPa "
@@ -270,7 +281,7 @@ def figure(r1, k_an, r0, prof, xi, zone, mat, inc, p3, t_a, pface, cd_fit):
     ok = f["ng"] > 0
     ax.plot((f["X"][ok] - x0) / d, f["pg"][ok] / 1e6, lw=1, label="with particles")
     if r0 is not None:
-        g0 = r0.frame(int(np.argmin(abs(r0.t - r1.t[k_an]))))
+        g0 = r0.frame(int(np.argmin(abs(r0.t - r1.t[k_an]))))      # the nearest output time
         ok0 = g0["ng"] > 0
         ax.plot((g0["X"][ok0] - x0) / d, g0["pg"][ok0] / 1e6, lw=1, label="gas only")
     ax.axhline(p3 / 1e6, ls=":", c="k", lw=0.8, label="equilibrium reflection p3")
