@@ -166,13 +166,16 @@ def main():
         pface.append((f["ng"][sel] * f["pg"][sel]).sum() / max(f["ng"][sel].sum(), 1.0))
     face, pface = np.array(face), np.array(pface)
     t_end_w = min(t_ret, r1.t[-1])
-    win = (r1.t >= t_a + 0.5 * (t_end_w - t_a)) & (r1.t <= t_end_w)
+    # the middle of the window: after the relaxation time (the rise from the frozen value takes
+    # ~100 ns), before the piston's wave (in the runs it raises the pressure from ~950 ns on at
+    # the default, before the estimated 1047 ns: README)
+    win = (r1.t >= t_a + 0.3 * (t_end_w - t_a)) & (r1.t <= t_a + 0.7 * (t_end_w - t_a))
     early = (r1.t >= t_a) & (r1.t <= t_a + 0.15 * (t_end_w - t_a))
     p_refl = pface[win].mean()
     p_early = pface[early].max() if early.any() else np.nan
     print(f"SUSP reflected pressure {p_refl / 1e6:.3f} MPa reference {p3 / 1e6:.3f} (equilibrium "
           f"mixture; frozen {inc['p'] / 1e6:.3f}: incident) difference {100 * (p_refl / p3 - 1):.2f} % "
-          f"(1-4 d before the face, {1e9 * (t_a + 0.5 * (t_end_w - t_a)):.0f}-{1e9 * t_end_w:.0f} ns; "
+          f"(1-4 d before the face, {1e9 * r1.t[win][0]:.0f}-{1e9 * r1.t[win][-1]:.0f} ns; "
           f"first {1e9 * 0.15 * (t_end_w - t_a):.0f} ns after arrival: {p_early / 1e6:.3f})")
 
     # the transmitted front: the foot of the frozen shock.  Its speed before the piston's
@@ -222,8 +225,8 @@ def main():
         if len(okp):
             j = okp[-1]
             lm = xi[j] + (rel[j] - du0 / EULER) / (rel[j] - rel[k]) * (xi[k] - xi[j])
-        else:
-            lm = xi[k]
+        else:       # the first bin holding particles: from the frozen jump at the front to it
+            lm = xi[k] * (du0 - du0 / EULER) / (du0 - rel[k])
     # the drag coefficient whose steady zone fits the whole measured u_g - u_p profile (least
     # squares; the zone's length scales as 1/C_d)
     grid = CD * np.exp(np.linspace(np.log(0.1), np.log(30.0), 400))
