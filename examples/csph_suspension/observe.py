@@ -70,9 +70,11 @@ class Run:
 
     def __init__(self, case, rows, up):
         times = {int(r["Step"]): r["Time"] for r in rows}
-        self.gas = read_chunks(HERE / f"prof.{case}.gas")
+        # the profiles of the thermo steps (the last thermo line of a run, printed after fix
+        # halt's message, is not in the parsed block: its profile is left out)
+        self.gas = [fr for fr in read_chunks(HERE / f"prof.{case}.gas") if fr[0] in times]
         solid = HERE / f"prof.{case}.solid"
-        self.solid = read_chunks(solid) if solid.exists() else None
+        self.solid = [fr for fr in read_chunks(solid) if fr[0] in times] if solid.exists() else None
         self.t = np.array([times[s] for s, _ in self.gas])
         self.up = up
 
