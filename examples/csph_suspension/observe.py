@@ -136,7 +136,7 @@ def main():
         behind = (f["X"] > up * f["t"] + 0.2 * (xs[-1] - up * f["t"])) & \
                  (f["X"] < up * f["t"] + 0.8 * (xs[-1] - up * f["t"]))
         p2m = f["pg"][behind].mean()
-        res["gas"] = (xs, f)
+        res["gas"] = xs
         print(f"SUSP gas-only shock speed {us0:.1f} m/s reference {inc['U']:.1f} (piston {up:g} m/s, "
               f"Ms {inc['U'] / gas1.c_frozen:.3f}) difference {100 * (us0 / inc['U'] - 1):.2f} %")
         print(f"SUSP gas-only shock pressure {p2m / 1e6:.3f} MPa reference {inc['p'] / 1e6:.3f} "
@@ -254,7 +254,7 @@ def main():
           f"{zone['equilibrium']['p'] / 1e6:.3f}) difference {100 * (pback / p3 - 1):.2f} % (gas in the "
           f"first 2 d of the suspension; its velocity {uback:.1f} m/s, u3 {u3:.1f})")
     if "gas" in res:
-        xs0, f0 = res["gas"]
+        xs0 = res["gas"]
         xg = np.interp(r1.t[k_an], runs[0].t, xs0)
         print(f"SUSP profile change front position {1e6 * (xf - x0):.1f} um past the face's start "
               f"reference {1e6 * (xg - x0):.1f} (gas only, same time) difference "

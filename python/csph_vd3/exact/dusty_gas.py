@@ -201,7 +201,7 @@ def relaxation_zone(s: Suspension, U, d, cd, dim=2, gamma_e=None, rel_tol=1e-3, 
         return wg, p, jg / ((1.0 - phi) * wg), phi
 
     def rate(wp):
-        wg, p, rg, phi = gas(wp)
+        wg, _, rg, phi = gas(wp)
         h = 1e-7 * w1
         dpdw = (gas(wp + h)[1] - gas(wp - h)[1]) / (2.0 * h)
         force = 0.5 * cd * rg * abs(wg - wp) * (wg - wp) * area
