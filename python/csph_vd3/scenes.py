@@ -65,6 +65,10 @@ SCENES = {
                           "Lagrangian (sigma 0) and VD3 balanced decompositions: work per rank on 8 "
                           "ranks, time per step on 2, speed-up vs the ideal max/mean", "JETVD3",
                           "plot_jet_vd3.py", "run_jet_vd3.py", nprocs=2),
+    "csph_suspension": Scene("csph_suspension", "a piston shock (Ms 2.54) from a gas into a suspension of "
+                             "water disks (phi 0.05, eta 0.75): reflected pressure, transmitted front speed "
+                             "and relaxation length vs the dusty-gas estimates, the run without particles",
+                             "SUSP", "plot_suspension.py", observe="observe.py"),
     "csph_sedov": Scene("csph_sedov", "2-D Sedov-Taylor blast (gamma 1.4): shock radius vs the exact "
                         "R(t) = xi0 (E t^2/rho0)^(1/4)", "SEDOV"),
 }
