@@ -15,7 +15,7 @@ Stages (each a run of build/lmp in its own folder under DIR, default out/ of thi
      DIR/md.eos (with pmin, the tension cut-off, at the MD tensile strength) and DIR/md.fracture
      (CSPH material files, UNITS: si, with the provenance);
   4. in.md_to_sph: the CSPH flyer plate with those two entries;
-  5. (--cylinder NP) in.md_cylinder: a heated Cu cylinder expanding into vacuum with VD3
+  5. (--cylinder NP) in.md_cylinder: a heated Ni cylinder (the seed's metal) expanding into vacuum with VD3
      balancing the MD on NP ranks, its imbalance on the brick grid and with VD3.
 Prints MD2SPH lines: each fitted value against the published one (potentials/csph.eos Cu), the
 SPH observables and the wall time of each stage. --quick is the reduced version of the test
@@ -35,6 +35,7 @@ from csph_vd3.runner import run_lammps
 
 HERE = Path(__file__).resolve().parent
 POTENTIAL = "Cu_mishin1.eam.alloy"      # Mishin et al., Phys. Rev. B 63, 224106 (2001)
+CYLINDER_POTENTIAL = "Ni_u3.eam"        # Foiles, Baskes, Daw, Phys. Rev. B 33, 7983 (1986)
 MASS = 63.546                           # amu
 AMU = 1.66053907e-27                    # kg
 BAR_A3_PER_EV = 1.602176634e6           # 1 eV/A^3 in bar
@@ -56,9 +57,9 @@ def published(entry=PUBLISHED_ENTRY) -> dict:
     raise KeyError(entry)
 
 
-def potential_path() -> Path:
-    """The EAM file in the potentials/ folder of this build's LAMMPS source tree."""
-    path = Path(lammps_paths()["LAMMPS_SRC"]) / "potentials" / POTENTIAL
+def potential_path(name: str = POTENTIAL) -> Path:
+    """An EAM file in the potentials/ folder of this build's LAMMPS source tree."""
+    path = Path(lammps_paths()["LAMMPS_SRC"]) / "potentials" / name
     if not path.is_file():
         sys.exit(f"run_md_to_sph: {path} not found (run cmake/setup.sh)")
     return path
@@ -215,7 +216,10 @@ def main(argv=None) -> int:
 
     cyl = None
     if args.cylinder:
-        cyl_vars = {k: v for k, v in md_vars.items() if k in ("pot", "R", "nz", "Th", "nsteps", "seed")}
+        # the cylinder is Ni as in the seed (-var elem Cu: the Cu of the Hugoniot stages)
+        cyl_vars = {k: v for k, v in md_vars.items() if k in ("R", "nz", "Th", "nsteps", "seed", "elem")}
+        cyl_vars["pot"] = str(md_vars["pot"] if cyl_vars.get("elem") == "Cu"
+                              else potential_path(CYLINDER_POTENTIAL))
         res_y, walls["MD cylinder (VD3)"] = stage("md_cylinder", "in.md_cylinder", out / "cylinder",
                                                   cyl_vars, args.cylinder, args.timeout)
         cyl = tagged(res_y.stdout, "CYL")[0]
@@ -235,7 +239,7 @@ def main(argv=None) -> int:
     if cyl:
         print(f"MD2SPH cylinder imbalance {cyl['after']:.3f} with vd3/balance after {cyl['moves']:.0f} moves "
               f"(max/mean atoms per rank), {cyl['before']:.3f} on LAMMPS's brick grid before; "
-              f"{cyl['atoms']:.0f} atoms on {args.cylinder} ranks")
+              f"{cyl['atoms']:.0f} {cyl_vars.get('elem', 'Ni')} atoms on {args.cylinder} ranks")
     print(f"MD2SPH entries written: {eos} ({ENTRY}), {frac} ({ENTRY})")
     print("MD2SPH stage wall times " + ", ".join(f"{k} {v:.1f} s" for k, v in walls.items()) +
           f", total {sum(walls.values()):.1f} s on {args.np} rank(s)" +

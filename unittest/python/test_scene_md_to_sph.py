@@ -72,14 +72,14 @@ def test_md_to_sph_sph_on_fitted_hugoniot(quick):
 
 
 def test_md_cylinder_vd3_balances(tmp_path):
-    """The optional heated cylinder (in.md_cylinder, 3 558 atoms, 200 steps on 6 ranks): LAMMPS's
+    """The optional heated cylinder (in.md_cylinder, Ni, 3 798 atoms, 200 steps on 6 ranks): LAMMPS's
     brick grid (2 x 3 x 1) puts most of the cylinder on the middle row of bricks (max/mean atoms
-    2.71); VD3 with fix vd3/balance brings it near 1 at its first moves (1.02 at step 200)."""
+    2.64); VD3 with fix vd3/balance brings it near 1 at its first moves (1.02 at step 200)."""
     from csph_vd3.runner import run_lammps
-    pot = run_md_to_sph.potential_path()
+    pot = run_md_to_sph.potential_path(run_md_to_sph.CYLINDER_POTENTIAL)
     res = run_lammps((EXAMPLES / "md_to_sph" / "in.md_cylinder").read_text(), nprocs=6, cwd=tmp_path,
                      variables={"pot": pot, "nsteps": 200}, timeout=300)
     assert res.ok, res.stdout[-3000:] + res.stderr[-2000:]
     cyl = run_md_to_sph.tagged(res.stdout, "CYL")[0]
     assert cyl["before"] > 2.0 and cyl["after"] < 1.1 and cyl["moves"] == 2, cyl
-    assert cyl["atoms"] == 3558
+    assert cyl["atoms"] == 3798
