@@ -85,6 +85,18 @@ def test_uniaxial_expansion_brings_the_released_gas_to_its_star_state(tmp_path):
     assert uni.l1["rho"] < 0.9 * iso.l1["rho"], (uni.l1, iso.l1)
 
 
+def test_default_on_16_ranks_equals_one_rank(tmp_path):
+    """The default (kernel correction, adaptive h) on 16 MPI ranks (brick, oversubscribed) gives
+    the serial profile to round-off: Sod at 100 per unit, the same 95 steps, max difference in
+    u 6e-11 and in rho and p 5e-13 (measured)."""
+    import numpy as np
+    one = strips.run("sod", "csph", 100, cwd=tmp_path / "n1")
+    many = strips.run("sod", "csph", 100, nprocs=16, cwd=tmp_path / "n16")
+    assert many.nprocs == 16 and one.steps == many.steps, (one.steps, many.steps)
+    for k in ("rho", "u", "p"):
+        assert np.max(np.abs(one.profile[k] - many.profile[k])) < 1e-8, k
+
+
 def _wave(tmp_path, method, res):
     return smooth.run(method, res, cwd=tmp_path / f"{method}{res}")
 
