@@ -44,8 +44,11 @@ METHODS = {  # name: (solver, order, limiter, density)
     "csph-o2-acoustic-minmod-cont": ("acoustic", 2, "minmod", "continuity"),
     "csph-o2-hllc-vanleer": ("hllc", 2, "vanleer", "summation"),
     "csph-o2-hllc-vanleer-cont": ("hllc", 2, "vanleer", "continuity"),
-    # the package default: the same with the kernel correction (the rows above are uncorrected)
+    # the same with the kernel correction (the rows above are uncorrected)
     "csph-o2-hllc-vanleer-cont-kgc": ("hllc", 2, "vanleer", "continuity"),
+    # the package default as a user gets it: pair_style csph with no keyword (hllc, order 2, van
+    # Leer, the correction, h adaptive 1.6 within [1, 2] x the pair_coeff h), the same pair_coeff h
+    "csph-default": None,
 }
 
 
@@ -68,6 +71,13 @@ def gas_input(meth, dim, n, support, steps):
                 "pair_style hybrid/overlay sph/rhosum 1 sph/idealgas\n",
                 f"pair_coeff * * sph/rhosum {support}\npair_coeff * * sph/idealgas 0.75 {support}\n",
                 "fix integrate all sph\n"]
+    elif meth == "csph-default":
+        # at rest h_i = max(1.6, support/2) spacings: with support 4 the kernel's support is LAMMPS
+        # SPH's, and the neighbour list reaches 2 hmax h = 2 support (8x the pairs in 3-D)
+        out += ["fix hub all csph adaptive no\n", "fix eos all csph/eos 1 ideal/gas 1.4\n",
+                "set type 1 d_csph_rho 1.0\nset type 1 d_csph_e 2.5\n",
+                "pair_style csph\n", f"pair_coeff * * {support / 2.0}\n",
+                "neigh_modify one 20000 page 400000\n"]
     else:
         solver, order, lim, dens = METHODS[meth]
         out += [f"fix hub all csph adaptive no density {dens}\n", "fix eos all csph/eos 1 ideal/gas 1.4\n",
@@ -75,7 +85,9 @@ def gas_input(meth, dim, n, support, steps):
                 f"pair_style csph kernel wendland/c2 solver {solver} order {order}"
                 + (f" limiter {lim}" if lim else "")
                 + (" correction " + ("kernel" if meth.endswith("-kgc") else "none")
-                   if order == 2 else "") + "\n",
+                   if order == 2 else "")
+                # like for like: the kernel support and the cut-off are LAMMPS SPH's
+                + " h fixed\n",
                 f"pair_coeff * * {support / 2.0}\n"]
     out += [f"neighbor {0.25 * support} bin\nneigh_modify every 1 delay 0 check yes\n",
             "timestep 0.05\nthermo 1000\n", f"run 5\nrun {steps}\n"]
