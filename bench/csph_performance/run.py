@@ -71,24 +71,23 @@ def gas_input(meth, dim, n, support, steps):
                 "pair_style hybrid/overlay sph/rhosum 1 sph/idealgas\n",
                 f"pair_coeff * * sph/rhosum {support}\npair_coeff * * sph/idealgas 0.75 {support}\n",
                 "fix integrate all sph\n"]
-    elif meth == "csph-default":
-        # at rest h_i = max(1.6, support/2) spacings: with support 4 the kernel's support is LAMMPS
-        # SPH's, and the neighbour list reaches 2 hmax h = 2 support (8x the pairs in 3-D)
-        out += ["fix hub all csph adaptive no\n", "fix eos all csph/eos 1 ideal/gas 1.4\n",
-                "set type 1 d_csph_rho 1.0\nset type 1 d_csph_e 2.5\n",
-                "pair_style csph\n", f"pair_coeff * * {support / 2.0}\n",
-                "neigh_modify one 20000 page 400000\n"]
     else:
-        solver, order, lim, dens = METHODS[meth]
-        out += [f"fix hub all csph adaptive no density {dens}\n", "fix eos all csph/eos 1 ideal/gas 1.4\n",
+        if meth == "csph-default":
+            # at rest h_i = max(1.6, support/2) spacings: with support 4 the kernel's support is
+            # LAMMPS SPH's, and the neighbour list reaches 2 hmax h = 2 support (8x the pairs in 3-D)
+            hub, style, extra = "", "", ["neigh_modify one 20000 page 400000\n"]
+        else:
+            solver, order, lim, dens = METHODS[meth]
+            hub, extra = f" density {dens}", []
+            style = (f" kernel wendland/c2 solver {solver} order {order}"
+                     + (f" limiter {lim}" if lim else "")
+                     + (" correction " + ("kernel" if meth.endswith("-kgc") else "none")
+                        if order == 2 else "")
+                     # like for like: the kernel support and the cut-off are LAMMPS SPH's
+                     + " h fixed")
+        out += [f"fix hub all csph adaptive no{hub}\n", "fix eos all csph/eos 1 ideal/gas 1.4\n",
                 "set type 1 d_csph_rho 1.0\nset type 1 d_csph_e 2.5\n",
-                f"pair_style csph kernel wendland/c2 solver {solver} order {order}"
-                + (f" limiter {lim}" if lim else "")
-                + (" correction " + ("kernel" if meth.endswith("-kgc") else "none")
-                   if order == 2 else "")
-                # like for like: the kernel support and the cut-off are LAMMPS SPH's
-                + " h fixed\n",
-                f"pair_coeff * * {support / 2.0}\n"]
+                f"pair_style csph{style}\n", f"pair_coeff * * {support / 2.0}\n"] + extra
     out += [f"neighbor {0.25 * support} bin\nneigh_modify every 1 delay 0 check yes\n",
             "timestep 0.05\nthermo 1000\n", f"run 5\nrun {steps}\n"]
     return "".join(out)

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from csph_vd3 import figures
-from csph_vd3.cases.ceramics import rising_root
+from csph_vd3.exact.roots import rising_root
 
 HERE = Path.cwd()
 

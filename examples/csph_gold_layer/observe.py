@@ -29,7 +29,7 @@ import numpy as np
 
 from csph_vd3 import figures
 from csph_vd3.exact.mixture import MieGruneisen, Mixture, layer_match
-from csph_vd3.runner import parse_thermo
+from csph_vd3.runner import parse_thermo, read_ave_chunk
 
 HERE = Path.cwd()
 # the entries PMMA and Au of potentials/csph.eos (the input's fix csph/eos lines)
@@ -38,21 +38,8 @@ AU = MieGruneisen(19240.0, 3060.0, 1.57, 3.1)
 
 
 def read_profiles(path):
-    """{step: (bin centre x, count, mean pressure)} of a fix ave/chunk file."""
-    out, step, rows = {}, None, []
-    for ln in Path(path).read_text().splitlines():
-        if ln.startswith("#") or not ln.strip():
-            continue
-        w = ln.split()
-        if len(w) == 3 and not ln.startswith(" "):
-            if step is not None:
-                out[step] = np.array(rows).T
-            step, rows = int(w[0]), []
-        else:
-            rows.append([float(w[1]), float(w[2]), float(w[3])])
-    if step is not None:
-        out[step] = np.array(rows).T
-    return {s: (a[0], a[1], a[2]) for s, a in out.items()}
+    """{step: (bin centre x, count, mean pressure)} of the fix ave/chunk file."""
+    return {s: (r[:, 1], r[:, 2], r[:, 3]) for s, r in read_ave_chunk(path)}
 
 
 def front(X, p, thr):

@@ -22,29 +22,13 @@ from pathlib import Path
 import numpy as np
 
 from csph_vd3.exact import dusty_gas as dg
-from csph_vd3.runner import parse_thermo
+from csph_vd3.runner import parse_thermo, read_ave_chunk
 
 HERE = Path.cwd()
 # drag coefficient of a rigid circular cylinder in cross-flow at subcritical Reynolds numbers,
 # the textbook value (e.g. F. M. White, Fluid Mechanics, ch. 7); the frozen relative flow here is
 # near Mach 1 and the disks are liquid (README): the run's own C_d is fitted and printed
 CD = 1.2
-
-
-def read_chunks(path):
-    """ave/chunk file -> list of (step, array of rows [chunk, coord, count, values...])"""
-    frames, lines = [], Path(path).read_text().splitlines()
-    k = 0
-    while k < len(lines):
-        ln = lines[k]
-        if ln.startswith("#") or not ln.strip():
-            k += 1
-            continue
-        step, n = (int(v) for v in ln.split()[:2])
-        rows = np.array([[float(v) for v in lines[k + 1 + i].split()] for i in range(n)])
-        frames.append((step, rows))
-        k += 1 + n
-    return frames
 
 
 def setup(text):
@@ -72,9 +56,9 @@ class Run:
         times = {int(r["Step"]): r["Time"] for r in rows}
         # the profiles of the thermo steps (the last thermo line of a run, printed after fix
         # halt's message, is not in the parsed block: its profile is left out)
-        self.gas = [fr for fr in read_chunks(HERE / f"prof.{case}.gas") if fr[0] in times]
+        self.gas = [fr for fr in read_ave_chunk(HERE / f"prof.{case}.gas") if fr[0] in times]
         solid = HERE / f"prof.{case}.solid"
-        self.solid = [fr for fr in read_chunks(solid) if fr[0] in times] if solid.exists() else None
+        self.solid = [fr for fr in read_ave_chunk(solid) if fr[0] in times] if solid.exists() else None
         self.t = np.array([times[s] for s, _ in self.gas])
         self.up = up
 

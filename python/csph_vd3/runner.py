@@ -52,6 +52,24 @@ def parse_thermo(text: str) -> list:
     return blocks
 
 
+def read_ave_chunk(path) -> list:
+    """The frames of a fix ave/chunk file: a list of (step, rows), rows a 2-D numpy array of the
+    chunk lines (columns as the file's third comment line names them: Chunk, Coord1, ...)."""
+    import numpy as np
+    frames, lines = [], Path(path).read_text().splitlines()
+    k = 0
+    while k < len(lines):
+        ln = lines[k]
+        if ln.startswith("#") or not ln.strip():
+            k += 1
+            continue
+        step, n = (int(v) for v in ln.split()[:2])    # Timestep Number-of-chunks Total-count
+        rows = np.array([[float(v) for v in lines[k + 1 + i].split()] for i in range(n)])
+        frames.append((step, rows))
+        k += 1 + n
+    return frames
+
+
 def mpirun_prefix(nprocs: int) -> list:
     if nprocs <= 1:
         return []

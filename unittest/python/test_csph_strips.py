@@ -12,6 +12,8 @@ the next coarser level's error, so that losing a level of accuracy fails):
 * Sod, L1(rho) particle-weighted 0.0134 / 0.0080 at 100 / 200 per unit (correction none 0.0170 /
   0.0124; LAMMPS SPH with its cut-off of 4 spacings on the same particles: 0.0129 / 0.0103);
   on the hexagonal lattice 0.0072 at 200 (correction none 0.0085)."""
+import numpy as np
+
 from csph_vd3.cases import smooth, strips
 
 NONE = "correction none"
@@ -89,7 +91,6 @@ def test_default_on_16_ranks_equals_one_rank(tmp_path):
     """The default (kernel correction, adaptive h) on 16 MPI ranks (brick, oversubscribed) gives
     the serial profile to round-off: Sod at 100 per unit, the same 95 steps, max difference in
     u 6e-11 and in rho and p 5e-13 (measured)."""
-    import numpy as np
     one = strips.run("sod", "csph", 100, cwd=tmp_path / "n1")
     many = strips.run("sod", "csph", 100, nprocs=16, cwd=tmp_path / "n16")
     assert many.nprocs == 16 and one.steps == many.steps, (one.steps, many.steps)

@@ -4,6 +4,7 @@ elastic precursor of a B4C plate impact against the model's own uniaxial-strain 
 and the entries of potentials/ they read."""
 import math
 
+from csph_vd3.exact.roots import rising_root
 from csph_vd3.paths import POTENTIALS
 
 
@@ -59,14 +60,6 @@ def intact_yield(p, pressure):
     """Y of the intact (D = 0) material at the reference strain rate"""
     x = (pressure + p["t"]) / p["phel"]
     return 1.5 * (p["hel"] - p["phel"]) * p["a"] * x ** p["n"] if x > 0 else 0.0
-
-
-def rising_root(f, lo, hi, halvings=200):
-    """the root of f, rising on [lo, hi], by bisection"""
-    for _ in range(halvings):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (lo, mid) if f(mid) > 0 else (mid, hi)
-    return 0.5 * (lo + hi)
 
 
 def uniaxial_elastic_limit(p):

@@ -38,6 +38,8 @@ Numerical Methods for Fluid Dynamics, 3rd ed. (2009), ch. 4.7.
 from dataclasses import dataclass
 from math import e as EULER, pi, sqrt
 
+from csph_vd3.exact.roots import rising_root
+
 
 @dataclass(frozen=True)
 class Suspension:
@@ -119,16 +121,10 @@ def shock_from_speed(s: Suspension, U, gamma_e=None):
 
 def shock_from_piston(s: Suspension, u_piston, gamma_e=None):
     """The equilibrium shock a piston moving at u_piston (> s.u) drives into s."""
-    lo, hi = s.p, s.p
+    hi = s.p
     while shock(s, hi, gamma_e)["u"] < u_piston:
         hi = 2.0 * hi
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if shock(s, mid, gamma_e)["u"] < u_piston:
-            lo = mid
-        else:
-            hi = mid
-    return shock(s, 0.5 * (lo + hi), gamma_e)
+    return shock(s, rising_root(lambda p: shock(s, p, gamma_e)["u"] - u_piston, s.p, hi), gamma_e)
 
 
 def velocity_jump(s: Suspension, p, gamma_e=None):
@@ -151,13 +147,7 @@ def reflection(gas: Suspension, mixture: Suspension, gamma_e=None):
     lo, hi = 1e-6 * min(gas.p, mixture.p), max(gas.p, mixture.p)
     while mismatch(hi) > 0.0:
         hi = 2.0 * hi
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if mismatch(mid) > 0.0:
-            lo = mid
-        else:
-            hi = mid
-    p3 = 0.5 * (lo + hi)
+    p3 = rising_root(lambda p: -mismatch(p), lo, hi)
     return p3, mixture.u + velocity_jump(mixture, p3, gamma_e)
 
 
