@@ -135,3 +135,28 @@ def test_regression_long_examples_only_in_the_full_set(tmp_path, monkeypatch, ca
     monkeypatch.setenv("CSPH_VD3_FULL", "1")
     passed, failed = regression.run_all([folder])
     assert passed + failed == 1    # it ran (no thermo: compared as equal)
+
+
+def test_pytest_long_marker_only_in_the_full_set(monkeypatch):
+    """a test marked long is skipped by the quick set and kept with CSPH_VD3_FULL=1 (conftest.py:
+    the same switch as the long example inputs)"""
+    import conftest
+
+    class Item:
+        def __init__(self, keywords):
+            self.keywords, self.markers = keywords, []
+
+        def add_marker(self, marker):
+            self.markers.append(marker)
+
+    def collect():
+        items = [Item({"long": True}), Item({})]
+        conftest.pytest_collection_modifyitems(None, items)
+        return [[m.name for m in it.markers] for it in items]
+
+    monkeypatch.delenv("CSPH_VD3_FULL", raising=False)
+    assert collect() == [["skip"], []]
+    monkeypatch.setenv("CSPH_VD3_FULL", "1")
+    assert collect() == [[], []]
+    monkeypatch.setenv("CSPH_VD3_FULL", "0")
+    assert collect() == [["skip"], []]
