@@ -55,6 +55,32 @@ namespace CSPH {
     return rate_n + (1.0 - q * q) * (rate_c - rate_n);
   }
 
+  // The density rate where the lattice is stretched. A particle that has expanded beyond its
+  // spacing at rest (h adaptive: h above the pair_coeff h, its value at rest) sits on a
+  // lattice stretched along the expansion:
+  // in a planar rarefaction the rows are up to 2.35 spacings apart along the tube (Sod) and
+  // unchanged across, so its kernel sum samples the rows along the stretch coarsely and the
+  // number-density rate carries the sampling error of that sum: the released gas of Sod
+  // settled 2.5 % dense at every resolution. While such a particle expands further the
+  // linear-exact rate is used instead (it takes the lattice's moments into N^-1), blended in
+  // as the spacing ratio x = h / h_type rises from EXPANDED_FROM to EXPANDED_FULL, and
+  // only where it is within SMOOTH_DIFF of the number-density rate. Compression keeps the
+  // number-density rate: a shock must follow the positions (and a compressed particle has h
+  // at or below its value at rest, x <= 1); so does the slight expansion of a particle released to about
+  // its rest density (x < EXPANDED_FROM: shocked tin at a free surface or against air).
+  constexpr double EXPANDED_FROM = 1.05;
+  constexpr double EXPANDED_FULL = 1.2;
+
+  inline double expanded_density_rate(double rate, double rate_n, double rate_c, double x)
+  {
+    if (!(rate_n < 0.0) || !(x > EXPANDED_FROM) ||
+        !(std::fabs(rate_c - rate_n) <= SMOOTH_DIFF * std::fabs(rate_n)))
+      return rate;
+    const double psi = x >= EXPANDED_FULL ? 1.0
+                                          : (x - EXPANDED_FROM) / (EXPANDED_FULL - EXPANDED_FROM);
+    return rate + psi * (rate_c - rate);
+  }
+
   // m^-1 of a symmetric m into out; false (out unchanged) when m is singular relative to its
   // trace (an atom with too few neighbours to span the space)
   inline bool invert_sym(const double *m, double *out)

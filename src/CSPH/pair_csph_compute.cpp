@@ -403,9 +403,15 @@ void PairCSPH::compute(int eflag, int vflag)
         // correction kernel: the linear-exact rate where the flow is smooth (csph_correction.h)
         const double hi = eta > 0.0 ? hatom[i] : h[type[i]][type[i]];
         const double rate_n = rates[i][RATE_D] / n;
-        const double rate = smooth_density_rate(rate_n, rates[i][RATE_DC], hi, pk[i][PC]);
+        double rate = smooth_density_rate(rate_n, rates[i][RATE_DC], hi, pk[i][PC]);
+        // a stretched lattice (h adaptive, h above its value at rest) expanding further: the
+        // linear-exact rate (csph_correction.h)
+        if (eta > 0.0)
+          rate = expanded_density_rate(rate, rate_n, rates[i][RATE_DC],
+                                       hatom[i] / h[type[i]][type[i]]);
         drho[i] = pk[i][PRHO] * rate;
-        // where the linear-exact rate is blended in (smooth flow), rho follows the rate
+        // where the linear-exact rate is blended in (smooth flow, a stretched lattice), rho
+        // follows the rate
         smooth = rate != rate_n;
       } else {
         // (rho D) / n, not rho (D / n): the uncorrected loops keep their rounding

@@ -66,12 +66,14 @@ def test_sod_contact_holds_one_pressure_and_is_below_lammps_sph(tmp_path):
         run.l1, theirs.l1)
 
 
-def test_uniaxial_expansion_brings_the_released_gas_to_its_star_state(tmp_path):
-    """Sod's released gas (spacing 2.35x the initial one along x, unchanged across) sits at a
-    density 2.5 % above the exact left star state with h growing as the mean spacing (the
-    default, expansion isotropic; 2.5 % at 200, 400 and 800 per unit: the floor of the strips'
-    convergence); h growing with the volume (expansion uniaxial) keeps >= eta spacings along x
-    and brings it within 0.7 % at 200 per unit (0.57 % at 800)."""
+def test_released_gas_reaches_its_star_state(tmp_path):
+    """Sod's released gas (spacing 2.35x the initial one along x, unchanged across) sampled the
+    kernel sum over rows 2.35 spacings apart: with the number-density rate alone it sat 2.5 %
+    above the exact left star state at 200, 400 and 800 per unit (the floor of the strips'
+    convergence). The default takes the linear-exact rate where a particle has expanded
+    beyond its spacing at rest and expands further (csph_correction.h): 0.31 % at 200 per unit
+    (measured). h growing with the volume (expansion uniaxial) keeps >= eta spacings along x
+    and stays within 1 % as well."""
     rho_star = 0.42632
 
     def offset(m):
@@ -82,9 +84,8 @@ def test_uniaxial_expansion_brings_the_released_gas_to_its_star_state(tmp_path):
     iso = strips.run("sod", "csph", 200, cwd=tmp_path / "iso")
     uni = strips.run("sod", "csph", 200, options="h adaptive 1.6 expansion uniaxial",
                      cwd=tmp_path / "uni")
-    assert offset(iso) > 0.02, offset(iso)
+    assert abs(offset(iso)) < 0.01, offset(iso)
     assert abs(offset(uni)) < 0.01, offset(uni)
-    assert uni.l1["rho"] < 0.9 * iso.l1["rho"], (uni.l1, iso.l1)
 
 
 def test_default_on_16_ranks_equals_one_rank(tmp_path):
