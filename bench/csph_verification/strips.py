@@ -51,11 +51,26 @@ def main():
     ap.add_argument("--dim", type=int, default=2, choices=(2, 3),
                     help="3: slabs of rows x rows (simple cubic), periodic in y and z")
     ap.add_argument("--out", default=str(HERE / "results"), help="folder of the tables")
+    ap.add_argument("--reuse", metavar="JSON",
+                    help="a table's earlier .json: its rows of the --reuse-methods are taken "
+                         "from it instead of being run (a method whose code did not change)")
+    ap.add_argument("--reuse-methods", nargs="+", default=["lammps-sph"])
     args = ap.parse_args()
     rows = []
+    reused = []
+    if args.reuse:
+        keep = set(args.reuse_methods)
+        reused = [r for r in json.loads(Path(args.reuse).read_text())
+                  if r["method"] in keep and r["case"] in args.cases
+                  and r["resolution"] in args.res]
     for case in args.cases:
         for meth in args.methods:
             for res in args.res:
+                old = [r for r in reused if r["case"] == case and r["method"] == meth
+                       and r["resolution"] == res]
+                if old:
+                    rows.append(old[0])
+                    continue
                 try:
                     base, opts = VARIANTS.get(meth, (meth, ""))
                     if case == "simple_wave":
@@ -83,7 +98,9 @@ def main():
              + " ".join(sys.argv[1:]) + "`.",
              "L1(rho) on the case window less 5 % at each end (simple_wave: the whole period); "
              "vol = volume-weighted, part = particle-weighted; wall = LAMMPS loop time (s, "
-             "serial, one run of the table).", ""]
+             "serial, one run of the table" + (f"; the rows of {', '.join(args.reuse_methods)} "
+                                               f"from {Path(args.reuse).name}, an earlier run"
+                                               if args.reuse else "") + ").", ""]
     # a case none of whose rows ran (the simple wave on the hexagonal lattice) gets no section
     cases = [c for c in args.cases if any(r["case"] == c for r in rows)]
     for case in cases:

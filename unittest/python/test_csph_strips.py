@@ -131,3 +131,26 @@ def test_sod_as_a_3d_slab_converges(tmp_path):
     for k in ("rho", "rho_part"):
         assert fine.l1[k] < coarse.l1[k] / 2 ** 0.8, (k, coarse.l1, fine.l1)
     assert fine.l1["rho"] < 0.025, fine.l1
+
+
+def test_strips_table_reuses_the_rows_of_an_earlier_run(tmp_path):
+    """bench/csph_verification/strips.py --reuse: rows of the --reuse-methods come from an
+    earlier .json (nothing is run for them), the others are run, and the table says so."""
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+    repo = Path(__file__).resolve().parents[2]
+    old = {"case": "sod", "method": "lammps-sph", "resolution": 25, "particles": 270,
+           "steps": 18, "wall_s": 0.05, "L1_rho": 0.0312345, "L1_rho_part": 0.0298765,
+           "L1_u": 0.09, "L1_p": 0.03, "rho_max": 1.0}
+    (tmp_path / "old.json").write_text(json.dumps([old, dict(old, resolution=50)]))
+    out = subprocess.run([sys.executable, str(repo / "bench/csph_verification/strips.py"),
+                          "--cases", "sod", "--res", "25", "--methods", "lammps-sph",
+                          "--reuse", str(tmp_path / "old.json"), "--out", str(tmp_path)],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr[-2000:]
+    rows = json.loads((tmp_path / "strips.json").read_text())
+    assert rows == [old], rows
+    md = (tmp_path / "strips.md").read_text()
+    assert "0.03123" in md and "from old.json, an earlier run" in md, md
