@@ -54,15 +54,16 @@ def main():
     ap.add_argument("--reuse", metavar="JSON",
                     help="a table's earlier .json: its rows of the --reuse-methods are taken "
                          "from it instead of being run (a method whose code did not change)")
-    ap.add_argument("--reuse-methods", nargs="+", default=["lammps-sph"])
+    ap.add_argument("--reuse-methods", nargs="+", default=["lammps-sph"],
+                    help="METHOD (all its cases) or METHOD:CASE (default lammps-sph)")
     args = ap.parse_args()
     rows = []
     reused = []
     if args.reuse:
         keep = set(args.reuse_methods)
         reused = [r for r in json.loads(Path(args.reuse).read_text())
-                  if r["method"] in keep and r["case"] in args.cases
-                  and r["resolution"] in args.res]
+                  if (r["method"] in keep or f"{r['method']}:{r['case']}" in keep)
+                  and r["case"] in args.cases and r["resolution"] in args.res]
     for case in args.cases:
         for meth in args.methods:
             for res in args.res:

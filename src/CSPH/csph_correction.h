@@ -64,7 +64,10 @@ namespace CSPH {
   // settled 2.5 % dense at every resolution. While such a particle expands further the
   // linear-exact rate is used instead (it takes the lattice's moments into N^-1), blended in
   // as the spacing ratio x = h / h_type rises from EXPANDED_FROM to EXPANDED_FULL, and
-  // only where it is within SMOOTH_DIFF of the number-density rate. Compression keeps the
+  // only where it is within SMOOTH_DIFF of the number-density rate, and not at h's upper
+  // bound (hmax): there h stops following the spacing and the kernel holds fewer rows as the
+  // particle expands (the hot centre of a Sedov blast; with the rate there too its front fell
+  // further behind, -0.96 % instead of -0.85 % at 30 per unit). Compression keeps the
   // number-density rate: a shock must follow the positions (and a compressed particle has h
   // at or below its value at rest, x <= 1); so does the slight expansion of a particle released to about
   // its rest density (x < EXPANDED_FROM: shocked tin at a free surface or against air).

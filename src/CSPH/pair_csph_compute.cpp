@@ -404,9 +404,9 @@ void PairCSPH::compute(int eflag, int vflag)
         const double hi = eta > 0.0 ? hatom[i] : h[type[i]][type[i]];
         const double rate_n = rates[i][RATE_D] / n;
         double rate = smooth_density_rate(rate_n, rates[i][RATE_DC], hi, pk[i][PC]);
-        // a stretched lattice (h adaptive, h above its value at rest) expanding further: the
-        // linear-exact rate (csph_correction.h)
-        if (eta > 0.0)
+        // a stretched lattice (h adaptive, h above its value at rest and below its upper
+        // bound) expanding further: the linear-exact rate (csph_correction.h)
+        if (eta > 0.0 && hatom[i] < hmax * h[type[i]][type[i]])
           rate = expanded_density_rate(rate, rate_n, rates[i][RATE_DC],
                                        hatom[i] / h[type[i]][type[i]]);
         drho[i] = pk[i][PRHO] * rate;
