@@ -255,7 +255,27 @@ class PairCSPH : public Pair {
   template <class FLUX, int RECON, int SOLVER> Loop pick_stored_eval(int) const;
   template <int KERNEL> void density_start();
   void density_finish();
+  // order 2: the particle gradients, gradients() = the sums of every list entry
+  // (gradient_sums) then gradients_end (reverse comm, correction, forward comm). The fluid runs
+  // with density continuity or riemann take the sums inside collect_pairs, right after each
+  // entry's pairs are gathered (fused_sums): the pairs are still in L1 then, one pass over the
+  // stored pairs less
   template <int FLAGS> void gradients();
+  template <int FLAGS> void gradient_sums(int i, const int *jl, const double *pg, int n);
+  template <int FLAGS> void gradients_end();
+  using GradientSums = void (PairCSPH::*)(int, const int *, const double *, int);
+  struct GradientPass {
+    Loop all;
+    GradientSums sums;
+    Loop end;
+  };
+  template <int FLAGS> static GradientPass gradient_pass()
+  {
+    return {&PairCSPH::gradients<FLAGS>, &PairCSPH::gradient_sums<FLAGS>,
+            &PairCSPH::gradients_end<FLAGS>};
+  }
+  GradientPass select_gradients() const;
+  GradientSums fused_sums = nullptr;
   template <int HVAR>
   inline bool pair_kernel(int i, int j, int itype, int jtype, double rsq, double &hi,
                           double &gn) const

@@ -164,6 +164,17 @@ void PairCSPH::grow_grad()
    occur, then the instantiations of the order (pair_csph_flux_o1.cpp, pair_csph_flux_o2.cpp)
 ------------------------------------------------------------------------- */
 
+PairCSPH::GradientPass PairCSPH::select_gradients() const
+{
+  const bool grho = reconstructs_rho(solver);
+#define CSPH_GC(F) (kgc_active() ? gradient_pass<F | F_KGC>() : gradient_pass<F>())
+#define CSPH_GM(F) (hub->materials().count() > 1 ? CSPH_GC(F | F_MAT) : CSPH_GC(F))
+  if (dimension == 2) return grho ? CSPH_GM(F_2D | F_GRHO) : CSPH_GM(F_2D);
+  return grho ? CSPH_GM(F_GRHO) : CSPH_GM(0);
+#undef CSPH_GM
+#undef CSPH_GC
+}
+
 bool PairCSPH::kgc_active() const
 {
   return correct_kernel && order == 2 && !hub->strength();
@@ -318,6 +329,15 @@ void PairCSPH::compute(int eflag, int vflag)
     }
   }
   if (eta > 0.0) update_range_list();
+  // order 2: the gradient pass; fused into the pair collection where the pairs are collected
+  // after the pack (not with summation density, whose pack needs the collection's densities;
+  // the solids collect with the kernel values)
+  const GradientPass gpass = order == 2 ? select_gradients() : GradientPass{nullptr, nullptr, nullptr};
+  const bool fuse = order == 2 && !hub->strength() && !hub->summation();
+  if (fuse) {
+    if (nall) memset(grad, 0, sizeof(double) * ngrad * nall);
+    fused_sums = gpass.sums;
+  }
   if (hub->strength()) pack_solid(nall);
   if (fracture) pack_fracture(nall);
   // the pairs are stored at order 2 and in runs with strength (the velocity gradient)
@@ -341,17 +361,8 @@ void PairCSPH::compute(int eflag, int vflag)
       }
     }
   }
-  if (order == 2) {
-    const bool grho = reconstructs_rho(solver);
-#define CSPH_GC(F) (kgc_active() ? gradients<F | F_KGC>() : gradients<F>())
-#define CSPH_GM(F) (hub->materials().count() > 1 ? CSPH_GC(F | F_MAT) : CSPH_GC(F))
-    if (dimension == 2)
-      grho ? CSPH_GM(F_2D | F_GRHO) : CSPH_GM(F_2D);
-    else
-      grho ? CSPH_GM(F_GRHO) : CSPH_GM(0);
-#undef CSPH_GM
-#undef CSPH_GC
-  }
+  fused_sums = nullptr;
+  if (order == 2) (this->*(fuse ? gpass.end : gpass.all))();
 #undef CSPH_GK
 #undef CSPH_G
 

@@ -86,7 +86,14 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
     const double rhoi = qi[PRHO], pi = qi[PP], ci = qi[PC];
     const double mi = qi[PM], vi2 = 2.0 * qi[PVOL], rhovi = rhoi * rhoi / mi;
     const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
-    const double *gi = RECON != FIRST ? gf + NG * i : nullptr;
+    // i's gradient row and Riemann parameters as local copies: for the compiler the stores to
+    // j's force and rates could alias them, and it reloaded the row every pair (40 instructions
+    // of the 3-D corrected loop's 508 a pair)
+    double gil[RECON != FIRST ? NG : 1];
+    if constexpr (RECON != FIRST)
+      for (int a = 0; a < NG; a++) gil[a] = gf[NG * i + a];
+    const double *gi = gil;
+    const CSPH::RiemannParams rpi = rp[itype];
     const int mati = NDENS ? mat[itype] : -1;    // no material is -1
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0, vsi = 0.0, ndi = 0.0, ndci = 0.0;
     // solids: i's stress and shear impedance, its velocity gradient sum
@@ -159,7 +166,7 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
 
       CSPH::State L{rhoi, ui, pi_n, ci}, R{rhoj, uj, pj, cj};
       // the higher floor of the pair (solids: per particle, a failed one takes no tension)
-      const double pfi = SOLID ? si[QS_PF] : rp[itype].pfloor;
+      const double pfi = SOLID ? si[QS_PF] : rpi.pfloor;
       const double pfj = SOLID ? sj[QS_PF] : rp[jtype].pfloor;
       const double pf = pfi > pfj ? pfi : pfj;
       if constexpr (RECON != FIRST) {
@@ -218,7 +225,7 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
         us = (zi * ui + zj * uj + pi_n - pj) * inv;
         ps = (zj * pi_n + zi * pj + zi * zj * (ui - uj)) * inv;
       } else {
-        FLUX::template contact<SOLVER>(L, R, rp[itype], rp[jtype], ps, us);
+        FLUX::template contact<SOLVER>(L, R, rpi, rp[jtype], ps, us);
       }
       if (ps < pf) ps = pf;
       if constexpr (SOLID) {

@@ -30,6 +30,24 @@ using namespace LAMMPS_NS::CSPH;
 
 template <int FLAGS> void PairCSPH::gradients()
 {
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall) memset(grad, 0, sizeof(double) * ngrad_of((FLAGS & F_2D) == 0, (FLAGS & F_GRHO) != 0,
+                                                      (FLAGS & F_KGC) != 0) * nall);
+  constexpr int S = PG_STRIDE;
+  for (int ii = 0; ii < list->inum; ii++)
+    gradient_sums<FLAGS>(list->ilist[ii], pair_j.data() + pair_off[ii],
+                         pair_geom.data() + S * pair_off[ii], (int) (pair_off[ii + 1] - pair_off[ii]));
+  gradients_end<FLAGS>();
+}
+
+/* ----------------------------------------------------------------------
+   the gradient sums of atom i over its n stored pairs (j in jl, (1/r, G) in pg), for i and,
+   newton on or j local, for j
+------------------------------------------------------------------------- */
+
+template <int FLAGS>
+void PairCSPH::gradient_sums(int i, const int *jl, const double *pg, int n)
+{
   constexpr bool D3 = (FLAGS & F_2D) == 0;
   constexpr bool RHO = (FLAGS & F_GRHO) != 0;
   constexpr bool MAT = (FLAGS & F_MAT) != 0;
@@ -42,112 +60,118 @@ template <int FLAGS> void PairCSPH::gradients()
   constexpr int GP = 0, GV = D3 ? 3 : 2, GR = D3 ? 9 : 5;
   constexpr int GB = kgc_of(D3, RHO), NB = nkgc_of(D3);
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
   const int newton = force->newton_pair;
   double *gf = grad;
   const double *q0 = pk[0];
   const double *x0 = atom->x[0];
   double *vs0 = vsig;
-  if (nall) memset(gf, 0, sizeof(double) * NG * nall);
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const double *qi = q0 + NPACK * i;
-    const double voli = qi[PVOL];
-    const double rhoi = qi[PRHO], pi = qi[PP], vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
-    const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
-    const int *jl = pair_j.data() + pair_off[ii];
-    const double *pg = pair_geom.data() + S * pair_off[ii];
-    const int n = pair_off[ii + 1] - pair_off[ii];
-    double gi[NG] = {0.0};
-    const int mati = MAT ? mat[type[i]] : 0;
-    double vsi = 0.0;
-    for (int k = 0; k < n; k++) {
-      const int j = jl[k];
-      // G e = grad_i W_ij, e = (x_j - x_i)/r
-      const double *g = pg + S * k;
-      const double gr = g[PG_G] * g[PG_RINV];
-      const double rx = x0[3 * j] - xi, ry = x0[3 * j + 1] - yi;
-      const double rz = D3 ? x0[3 * j + 2] - zi : 0.0;
-      const double gx = gr * rx, gy = gr * ry, gz = gr * rz;
-      const double *qj = q0 + NPACK * j;
-      const double volj = qj[PVOL];
-      // the time step's signal speed at order 2, the largest relative normal speed
-      // |u_i - u_j| of the pairs (every pair, as the pair loop sees them, in its arithmetic)
-      {
-        const double rinv = g[PG_RINV];
-        const double ex = rx * rinv, ey = ry * rinv, ez = D3 ? rz * rinv : 0.0;
-        const double ui = D3 ? vxi * ex + vyi * ey + vzi * ez : vxi * ex + vyi * ey;
-        const double uj = D3 ? qj[PV] * ex + qj[PV + 1] * ey + qj[PV + 2] * ez
-                             : qj[PV] * ex + qj[PV + 1] * ey;
-        const double app = std::fabs(ui - uj);
-        vsi = app > vsi ? app : vsi;
-        if (newton || j < nlocal) vs0[j] = app > vs0[j] ? app : vs0[j];
-      }
-      if constexpr (KGC) {
-        // the moment matrix of every neighbour (the pair force sees them all): (x_j - x_i) G e,
-        // the same for j (both factors change sign)
-        double mm[6];
-        mm[0] = rx * gx;
-        mm[1] = ry * gy;
-        if constexpr (D3) {
-          mm[2] = rz * gz;
-          mm[3] = rx * gy;
-          mm[4] = rx * gz;
-          mm[5] = ry * gz;
-        } else {
-          mm[2] = rx * gy;
-        }
-        double *mj = gf + NG * j + GB;
-        for (int a = 0; a < NB; a++) gi[GB + a] += volj * mm[a];
-        if (newton || j < nlocal)
-          for (int a = 0; a < NB; a++) mj[a] += voli * mm[a];
-        // the number-weighted moment matrix N of the own material (the neighbours the density
-        // rate sums over): r G e e, no volumes, so that the rate follows the positions alone
-        if (!MAT || mat[type[j]] == mati) {
-          for (int a = 0; a < NB; a++) gi[GB + NB + a] += mm[a];
-          if (newton || j < nlocal)
-            for (int a = 0; a < NB; a++) mj[NB + a] += mm[a];
-        }
-      }
-      if constexpr (MAT)
-        if (mat[type[j]] != mati) continue;
-      const double dp = qj[PP] - pi;
-      const double dvx = qj[PV] - vxi, dvy = qj[PV + 1] - vyi;
-      // the x, y components in the two lanes of a register (v2d, as in eval), z alone; every
-      // piece is read and written with one width at one place (store forwarding)
-      const v2d gxy = {gx, gy};
-      const v2d tp = dp * gxy, tv = v2d{dvx, dvy} * gxy;
-      const double dvz = D3 ? qj[PV + 2] - vzi : 0.0;
-      const double drh = RHO ? qj[PRHO] - rhoi : 0.0;
-      const v2d to = 0.5 * (v2d{dvx, dvx} * v2d{gy, gz} + v2d{dvy, dvz} * v2d{gx, gx});
-      const double txy = 0.5 * (dvx * gy + dvy * gx), tyz = 0.5 * (dvy * gz + dvz * gy);
-      const v2d tr = drh * gxy;
-      auto add = [&](double *y, double a) {
-        store2(y + GP, load2(y + GP) + a * tp);
-        store2(y + GV, load2(y + GV) + a * tv);
-        if constexpr (D3) {
-          y[GP + 2] += a * (dp * gz);
-          y[GV + 2] += a * (dvz * gz);
-          store2(y + GV + 3, load2(y + GV + 3) + a * to);
-          y[GV + 5] += a * tyz;
-        } else {
-          y[GV + 2] += a * txy;
-        }
-        if constexpr (RHO) {
-          store2(y + GR, load2(y + GR) + a * tr);
-          if constexpr (D3) y[GR + 2] += a * (drh * gz);
-        }
-      };
-      add(gi, volj);
-      // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
-      if (newton || j < nlocal) add(gf + NG * j, voli);
+  const double *qi = q0 + NPACK * i;
+  const double voli = qi[PVOL];
+  const double rhoi = qi[PRHO], pi = qi[PP], vxi = qi[PV], vyi = qi[PV + 1], vzi = qi[PV + 2];
+  const double xi = x0[3 * i], yi = x0[3 * i + 1], zi = x0[3 * i + 2];
+  double gi[NG] = {0.0};
+  const int mati = MAT ? mat[type[i]] : 0;
+  double vsi = 0.0;
+  for (int k = 0; k < n; k++) {
+    const int j = jl[k];
+    // G e = grad_i W_ij, e = (x_j - x_i)/r
+    const double *g = pg + S * k;
+    const double gr = g[PG_G] * g[PG_RINV];
+    const double rx = x0[3 * j] - xi, ry = x0[3 * j + 1] - yi;
+    const double rz = D3 ? x0[3 * j + 2] - zi : 0.0;
+    const double gx = gr * rx, gy = gr * ry, gz = gr * rz;
+    const double *qj = q0 + NPACK * j;
+    const double volj = qj[PVOL];
+    // the time step's signal speed at order 2, the largest relative normal speed
+    // |u_i - u_j| of the pairs (every pair, as the pair loop sees them, in its arithmetic)
+    {
+      const double rinv = g[PG_RINV];
+      const double ex = rx * rinv, ey = ry * rinv, ez = D3 ? rz * rinv : 0.0;
+      const double ui = D3 ? vxi * ex + vyi * ey + vzi * ez : vxi * ex + vyi * ey;
+      const double uj = D3 ? qj[PV] * ex + qj[PV + 1] * ey + qj[PV + 2] * ez
+                           : qj[PV] * ex + qj[PV + 1] * ey;
+      const double app = std::fabs(ui - uj);
+      vsi = app > vsi ? app : vsi;
+      if (newton || j < nlocal) vs0[j] = app > vs0[j] ? app : vs0[j];
     }
-    double *g = gf + NG * i;
-    for (int a = 0; a < NG; a++) g[a] += gi[a];
-    vs0[i] = vsi > vs0[i] ? vsi : vs0[i];
+    if constexpr (KGC) {
+      // the moment matrix of every neighbour (the pair force sees them all): (x_j - x_i) G e,
+      // the same for j (both factors change sign)
+      double mm[6];
+      mm[0] = rx * gx;
+      mm[1] = ry * gy;
+      if constexpr (D3) {
+        mm[2] = rz * gz;
+        mm[3] = rx * gy;
+        mm[4] = rx * gz;
+        mm[5] = ry * gz;
+      } else {
+        mm[2] = rx * gy;
+      }
+      double *mj = gf + NG * j + GB;
+      for (int a = 0; a < NB; a++) gi[GB + a] += volj * mm[a];
+      if (newton || j < nlocal)
+        for (int a = 0; a < NB; a++) mj[a] += voli * mm[a];
+      // the number-weighted moment matrix N of the own material (the neighbours the density
+      // rate sums over): r G e e, no volumes, so that the rate follows the positions alone
+      if (!MAT || mat[type[j]] == mati) {
+        for (int a = 0; a < NB; a++) gi[GB + NB + a] += mm[a];
+        if (newton || j < nlocal)
+          for (int a = 0; a < NB; a++) mj[NB + a] += mm[a];
+      }
+    }
+    if constexpr (MAT)
+      if (mat[type[j]] != mati) continue;
+    const double dp = qj[PP] - pi;
+    const double dvx = qj[PV] - vxi, dvy = qj[PV + 1] - vyi;
+    // the x, y components in the two lanes of a register (v2d, as in eval), z alone; every
+    // piece is read and written with one width at one place (store forwarding)
+    const v2d gxy = {gx, gy};
+    const v2d tp = dp * gxy, tv = v2d{dvx, dvy} * gxy;
+    const double dvz = D3 ? qj[PV + 2] - vzi : 0.0;
+    const double drh = RHO ? qj[PRHO] - rhoi : 0.0;
+    const v2d to = 0.5 * (v2d{dvx, dvx} * v2d{gy, gz} + v2d{dvy, dvz} * v2d{gx, gx});
+    const double txy = 0.5 * (dvx * gy + dvy * gx), tyz = 0.5 * (dvy * gz + dvz * gy);
+    const v2d tr = drh * gxy;
+    auto add = [&](double *y, double a) {
+      store2(y + GP, load2(y + GP) + a * tp);
+      store2(y + GV, load2(y + GV) + a * tv);
+      if constexpr (D3) {
+        y[GP + 2] += a * (dp * gz);
+        y[GV + 2] += a * (dvz * gz);
+        store2(y + GV + 3, load2(y + GV + 3) + a * to);
+        y[GV + 5] += a * tyz;
+      } else {
+        y[GV + 2] += a * txy;
+      }
+      if constexpr (RHO) {
+        store2(y + GR, load2(y + GR) + a * tr);
+        if constexpr (D3) y[GR + 2] += a * (drh * gz);
+      }
+    };
+    add(gi, volj);
+    // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
+    if (newton || j < nlocal) add(gf + NG * j, voli);
   }
+  double *g = gf + NG * i;
+  for (int a = 0; a < NG; a++) g[a] += gi[a];
+  vs0[i] = vsi > vs0[i] ? vsi : vs0[i];
+}
+
+/* ----------------------------------------------------------------------
+   after the sums of every entry: the ghosts' parts to their owners, the correction, the
+   gradients to the ghosts
+------------------------------------------------------------------------- */
+
+template <int FLAGS> void PairCSPH::gradients_end()
+{
+  constexpr bool D3 = (FLAGS & F_2D) == 0;
+  constexpr bool RHO = (FLAGS & F_GRHO) != 0;
+  constexpr bool MAT = (FLAGS & F_MAT) != 0;
+  constexpr bool KGC = (FLAGS & F_KGC) != 0;
+  constexpr int NG = ngrad_of(D3, RHO, KGC);
   comm_mode = COMM_GRAD;
-  if (newton) comm->reverse_comm(this, NG);
+  if (force->newton_pair) comm->reverse_comm(this, NG);
   if constexpr (KGC) finish_correction<D3, RHO, MAT>();
   comm->forward_comm(this, NG);
 }
@@ -196,19 +220,16 @@ template <bool D3, bool RHO, bool MAT> void PairCSPH::finish_correction()
 }
 
 // 2-D or 3-D, grad rho or not (solver), one or more materials, correction kernel or none
-template void PairCSPH::gradients<0>();
-template void PairCSPH::gradients<PairCSPH::F_KGC>();
-template void PairCSPH::gradients<PairCSPH::F_MAT>();
-template void PairCSPH::gradients<PairCSPH::F_MAT | PairCSPH::F_KGC>();
-template void PairCSPH::gradients<PairCSPH::F_GRHO>();
-template void PairCSPH::gradients<PairCSPH::F_GRHO | PairCSPH::F_KGC>();
-template void PairCSPH::gradients<PairCSPH::F_GRHO | PairCSPH::F_MAT>();
-template void PairCSPH::gradients<PairCSPH::F_GRHO | PairCSPH::F_MAT | PairCSPH::F_KGC>();
-template void PairCSPH::gradients<PairCSPH::F_2D>();
-template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_KGC>();
-template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_MAT>();
-template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_MAT | PairCSPH::F_KGC>();
-template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_GRHO>();
-template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_GRHO | PairCSPH::F_KGC>();
-template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_GRHO | PairCSPH::F_MAT>();
-template void PairCSPH::gradients<PairCSPH::F_2D | PairCSPH::F_GRHO | PairCSPH::F_MAT | PairCSPH::F_KGC>();
+#define CSPH_GRAD(F)                                                                        \
+  template void PairCSPH::gradients<F>();                                                   \
+  template void PairCSPH::gradient_sums<F>(int, const int *, const double *, int);          \
+  template void PairCSPH::gradients_end<F>();
+#define CSPH_GRAD_KGC(F) CSPH_GRAD(F) CSPH_GRAD(F | PairCSPH::F_KGC)
+#define CSPH_GRAD_MAT(F) CSPH_GRAD_KGC(F) CSPH_GRAD_KGC(F | PairCSPH::F_MAT)
+#define CSPH_GRAD_RHO(F) CSPH_GRAD_MAT(F) CSPH_GRAD_MAT(F | PairCSPH::F_GRHO)
+CSPH_GRAD_RHO(0)
+CSPH_GRAD_RHO(PairCSPH::F_2D)
+#undef CSPH_GRAD_RHO
+#undef CSPH_GRAD_MAT
+#undef CSPH_GRAD_KGC
+#undef CSPH_GRAD

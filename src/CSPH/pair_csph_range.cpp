@@ -43,7 +43,11 @@ template <int KERNEL, int FLAGS, int OUT> void PairCSPH::collect_pairs()
       if (OUT == 3) pair_w.resize(grow);
     }
     if (OUT == 3) wout = pair_w.data() + off;
-    off += gather<KERNEL, FLAGS, OUT>(ii, i, pair_j.data() + off, pair_geom.data() + S * off);
+    const int n = gather<KERNEL, FLAGS, OUT>(ii, i, pair_j.data() + off, pair_geom.data() + S * off);
+    // order 2 (fluids): the gradient sums of the entry while its pairs are in L1
+    if (OUT == 1 && fused_sums)
+      (this->*fused_sums)(i, pair_j.data() + off, pair_geom.data() + S * off, n);
+    off += n;
   }
   pair_off[list->inum] = off;
 }
