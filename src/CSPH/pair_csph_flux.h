@@ -294,16 +294,23 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
       if constexpr (CORRECTED) {
         const double *bi = gi + GB, *bjm = gf + NG * j + GB;
         const double vmx = vxi + qj[PV], vmy = vyi + qj[PV + 1];
+        // fex and fey in the two lanes (the rows xx xy xz and xy yy yz of B)
+        using CSPH::v2d;
         if constexpr (D3) {
           const double vmz = vzi + qj[PV + 2];
-          fex = 0.5 * ((bi[0] + bjm[0]) * ex + (bi[3] + bjm[3]) * ey + (bi[4] + bjm[4]) * ez);
-          fey = 0.5 * ((bi[3] + bjm[3]) * ex + (bi[1] + bjm[1]) * ey + (bi[5] + bjm[5]) * ez);
+          const v2d fxy = 0.5 * ((v2d{bi[0], bi[3]} + v2d{bjm[0], bjm[3]}) * ex +
+                                 (v2d{bi[3], bi[1]} + v2d{bjm[3], bjm[1]}) * ey +
+                                 (v2d{bi[4], bi[5]} + v2d{bjm[4], bjm[5]}) * ez);
+          fex = fxy[0];
+          fey = fxy[1];
           fez = 0.5 * ((bi[4] + bjm[4]) * ex + (bi[5] + bjm[5]) * ey + (bi[2] + bjm[2]) * ez);
           fue = (us - 0.5 * (ui + uj)) * (fex * ex + fey * ey + fez * ez) +
               0.5 * (fex * vmx + fey * vmy + fez * vmz);
         } else {
-          fex = 0.5 * ((bi[0] + bjm[0]) * ex + (bi[2] + bjm[2]) * ey);
-          fey = 0.5 * ((bi[2] + bjm[2]) * ex + (bi[1] + bjm[1]) * ey);
+          const v2d fxy = 0.5 * ((v2d{bi[0], bi[2]} + v2d{bjm[0], bjm[2]}) * ex +
+                                 (v2d{bi[2], bi[1]} + v2d{bjm[2], bjm[1]}) * ey);
+          fex = fxy[0];
+          fey = fxy[1];
           fue = (us - 0.5 * (ui + uj)) * (fex * ex + fey * ey) + 0.5 * (fex * vmx + fey * vmy);
         }
       }
@@ -357,17 +364,20 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
               // of each side): compute() blends it in where the flow is smooth
               const double dvx = vxi - qj[PV], dvy = vyi - qj[PV + 1];
               const double dvz = D3 ? vzi - qj[PV + 2] : 0.0;
-              // (v_i - v_j).C e of a C in the compact layout (3-D xx yy zz xy xz yz, 2-D xx yy xy)
-              auto rate = [&](const double *c) {
-                if constexpr (D3)
-                  return dvx * (c[0] * ex + c[3] * ey + c[4] * ez) +
-                      dvy * (c[3] * ex + c[1] * ey + c[5] * ez) +
-                      dvz * (c[4] * ex + c[5] * ey + c[2] * ez);
-                else
-                  return dvx * (c[0] * ex + c[2] * ey) + dvy * (c[2] * ex + c[1] * ey);
-              };
-              ndci += G * rate(gi + GN);
-              gdc = G * rate(gf + NG * j + GN);
+              // (v_i - v_j).C e of a C in the compact layout (3-D xx yy zz xy xz yz, 2-D xx yy xy),
+              // C_i in lane 0 and C_j in lane 1 (the same operations, half the instructions)
+              const double *ci_n = gi + GN, *cj_n = gf + NG * j + GN;
+              auto c = [&](int a) { return CSPH::v2d{ci_n[a], cj_n[a]}; };
+              CSPH::v2d rate;
+              if constexpr (D3)
+                rate = dvx * (c(0) * ex + c(3) * ey + c(4) * ez) +
+                    dvy * (c(3) * ex + c(1) * ey + c(5) * ez) +
+                    dvz * (c(4) * ex + c(5) * ey + c(2) * ez);
+              else
+                rate = dvx * (c(0) * ex + c(2) * ey) + dvy * (c(2) * ex + c(1) * ey);
+              rate = G * rate;
+              ndci += rate[0];
+              gdc = rate[1];
             }
           }
         } else {
