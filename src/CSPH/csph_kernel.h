@@ -21,16 +21,18 @@ namespace CSPH {
   template <int K> struct Kernel;
 
   // Wendland C2: (1 - q/2)^4 (1 + 2q)
+  // (the polynomial kernels take T = double or a vector of doubles: pair csph evaluates two
+  // pairs at a time in the lanes of one register, each lane the same operations)
   template <> struct Kernel<WENDLAND_C2> {
     static double norm(int dim) { return dim == 2 ? 7.0 / (4.0 * M_PI) : 21.0 / (16.0 * M_PI); }
-    static inline double f(double q)
+    template <class T> static inline T f(T q)
     {
-      const double a = 1.0 - 0.5 * q;
+      const T a = 1.0 - 0.5 * q;
       return a * a * a * a * (1.0 + 2.0 * q);
     }
-    static inline double g(double q)
+    template <class T> static inline T g(T q)
     {
-      const double a = 1.0 - 0.5 * q;
+      const T a = 1.0 - 0.5 * q;
       return 5.0 * q * a * a * a;
     }
   };
@@ -38,16 +40,16 @@ namespace CSPH {
   // Wendland C4: (1 - q/2)^6 (1 + 3q + 35/12 q^2)
   template <> struct Kernel<WENDLAND_C4> {
     static double norm(int dim) { return dim == 2 ? 9.0 / (4.0 * M_PI) : 495.0 / (256.0 * M_PI); }
-    static inline double f(double q)
+    template <class T> static inline T f(T q)
     {
-      const double a = 1.0 - 0.5 * q;
-      const double a2 = a * a;
+      const T a = 1.0 - 0.5 * q;
+      const T a2 = a * a;
       return a2 * a2 * a2 * (1.0 + 3.0 * q + (35.0 / 12.0) * q * q);
     }
-    static inline double g(double q)
+    template <class T> static inline T g(T q)
     {
-      const double a = 1.0 - 0.5 * q;
-      const double a2 = a * a;
+      const T a = 1.0 - 0.5 * q;
+      const T a2 = a * a;
       return (14.0 / 3.0) * q * (1.0 + 2.5 * q) * a2 * a2 * a;
     }
   };

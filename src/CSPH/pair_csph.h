@@ -158,8 +158,11 @@ class PairCSPH : public Pair {
   void count_broken();
   // the in-range neighbours of the particle being processed, as arrays (refilled for every i,
   // so they stay in L1): the range test is branch-free and the pair loops run over pairs that
-  // interact only. Rows of nbcap: dx dy dz r^2 1/r G h_ij
-  enum { NB_DX = 0, NB_DY, NB_DZ, NB_RSQ, NB_RINV, NB_G, NB_H, NB_FIELDS };
+  // interact only. Rows of nbcap: dx dy dz r^2 1/r G h_ij, then gather's per-pair values of
+  // the lanes (1/h_ij, the normalisations of G and W, W, q before the drift, W there; room
+  // for one pad pair)
+  enum { NB_DX = 0, NB_DY, NB_DZ, NB_RSQ, NB_RINV, NB_G, NB_H, NB_HI, NB_GN, NB_WN, NB_W, NB_OLD,
+         NB_WOLD, NB_FIELDS };
   int nbcap;
   int *nbj;
   std::vector<char> type_uniform;    // per type: one cut-off and h for all its pairs

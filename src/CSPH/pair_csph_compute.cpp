@@ -245,8 +245,8 @@ void PairCSPH::compute(int eflag, int vflag)
   int maxneigh = 0;
   for (int ii = 0; ii < list->inum; ii++)
     maxneigh = MAX(maxneigh, list->numneigh[list->ilist[ii]]);
-  if (maxneigh > nbcap) {
-    nbcap = maxneigh;
+  if (maxneigh + 1 > nbcap) {
+    nbcap = maxneigh + 1;    // gather's lanes: one pad pair
     memory->destroy(nbj);
     memory->destroy(nbd);
     memory->create(nbj, nbcap, "csph:nbj");

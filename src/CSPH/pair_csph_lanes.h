@@ -13,8 +13,14 @@
 
 #include "pair_csph.h"
 
+#include "csph_kernel.h"
+
 #include <cfloat>
+#include <cmath>
 #include <cstring>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace LAMMPS_NS {
 namespace CSPH {
@@ -30,6 +36,31 @@ inline v2d load2(const double *p)
   return v;
 }
 inline void store2(double *p, v2d v) { memcpy(p, &v, sizeof(v)); }
+// the square roots of both lanes (sqrtpd: each lane rounded as sqrtsd rounds it)
+inline v2d sqrt2(v2d x)
+{
+#ifdef __SSE2__
+  return (v2d) _mm_sqrt_pd((__m128d) x);
+#else
+  return v2d{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+}
+// the kernel's shape f(q) and gradient factor g(q) of two pairs: the polynomial kernels lane by
+// lane in one register, the piecewise cubic spline per lane
+template <int K> inline v2d kernel_f2(v2d q)
+{
+  if constexpr (K == CUBIC)
+    return v2d{Kernel<K>::f(q[0]), Kernel<K>::f(q[1])};
+  else
+    return Kernel<K>::f(q);
+}
+template <int K> inline v2d kernel_g2(v2d q)
+{
+  if constexpr (K == CUBIC)
+    return v2d{Kernel<K>::g(q[0]), Kernel<K>::g(q[1])};
+  else
+    return Kernel<K>::g(q);
+}
 
 /* ----------------------------------------------------------------------
    the reconstruction works on i's and j's side of a pair together (v2d lane 0 i, lane 1 j):

@@ -20,6 +20,7 @@
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "neigh_list.h"
+#include "pair_csph_lanes.h"
 
 #include <cmath>
 #include <type_traits>
@@ -125,38 +126,82 @@ inline int PairCSPH::gather(int ii, int i, int *oj, double *og)
   const double *drift0 = NDENS ? hub->drift()[0] : nullptr;
   const double *di = NDENS ? drift0 + 3 * i : nullptr;
   double dni = 0.0;
-  for (int k = 0; k < n; k++) {
-    const int j = bj[k];
-    const double r = std::sqrt(brsq[k]);
-    double hi, gn, wn = 0.0;    // wn: the kernel's normalisation (OUT = 2 or NDENS)
+  // the kernel value W (OUT = 2, 3, NDENS)
+  constexpr bool WVAL = OUT >= 2 || NDENS;
+  // the arithmetic that enters no sum, two pairs at a time in the lanes of a v2d (each lane the
+  // scalar operations in their order, the same bits; half the square roots and divisions):
+  // 1/r, G, W, and with continuity the kernel value at the distance before the drift. First the
+  // per-pair inputs: 1/h and the normalisations from the type tables (fixed h), |r before|^2
+  double *bhi = nbd + NB_HI * nbcap, *bgn = nbd + NB_GN * nbcap, *bwn = nbd + NB_WN * nbcap;
+  double *bw = nbd + NB_W * nbcap, *bo = nbd + NB_OLD * nbcap, *bwo = nbd + NB_WOLD * nbcap;
+  // an odd count: the lanes' pad takes the last pair's values (computed, never used)
+  const int n2 = n + (n & 1);
+  for (int k = 0; k < n2; k++) {
+    const int kk = k < n ? k : n - 1;
+    const int j = bj[kk];
     if (HVAR) {
-      hi = 1.0 / bh[k];
-      gn = knorm * hi * hi * hi;
-      if (D3) gn *= hi;
-      if (NDENS || OUT == 3) wn = gn * bh[k];
+      if (k == n) bh[k] = bh[kk];
     } else {
       const int jtype = uniform ? itype : type[j];
-      hi = hinv_i[jtype];
-      gn = gnorm_i[jtype];
-      if (OUT >= 2 || NDENS) wn = wnorm_i[jtype];
+      bhi[k] = hinv_i[jtype];
+      bgn[k] = gnorm_i[jtype];
+      if (WVAL) bwn[k] = wnorm_i[jtype];
     }
+    if (k == n) brsq[k] = brsq[kk];
+    if constexpr (NDENS) {
+      const double *dj = drift0 + 3 * j;
+      const double ox = x0[3 * j] - xi - (dj[0] - di[0]);
+      const double oy = x0[3 * j + 1] - yi - (dj[1] - di[1]);
+      const double oz = D3 ? x0[3 * j + 2] - zi - (dj[2] - di[2]) : 0.0;
+      bo[k] = ox * ox + oy * oy + oz * oz;
+    }
+  }
+  {
+    using CSPH::v2d;
+    const double kn = knorm;
+    for (int k = 0; k < n2; k += 2) {
+      const v2d r = CSPH::sqrt2(CSPH::load2(brsq + k));
+      v2d hi, gn, wn = {0.0, 0.0};
+      if (HVAR) {
+        const v2d hh = CSPH::load2(bh + k);
+        hi = 1.0 / hh;
+        gn = kn * hi * hi * hi;
+        if (D3) gn *= hi;
+        if (WVAL) wn = gn * hh;
+        CSPH::store2(bhi + k, hi);
+      } else {
+        hi = CSPH::load2(bhi + k);
+        gn = CSPH::load2(bgn + k);
+        if (WVAL) wn = CSPH::load2(bwn + k);
+      }
+      const v2d q = r * hi;
+      CSPH::store2(bri + k, 1.0 / r);
+      CSPH::store2(bg + k, gn * CSPH::kernel_g2<KERNEL>(q));
+      if constexpr (WVAL) {
+        CSPH::store2(bw + k, wn * CSPH::kernel_f2<KERNEL>(q));
+      }
+      if constexpr (NDENS) {
+        // q before the drift, and W there (W(q) of a q past the support is never used)
+        const v2d qo = CSPH::sqrt2(CSPH::load2(bo + k)) * hi;
+        CSPH::store2(bo + k, qo);
+        CSPH::store2(bwo + k, wn * CSPH::kernel_f2<KERNEL>(qo));
+      }
+    }
+  }
+  for (int k = 0; k < n; k++) {
+    const int j = bj[k];
     if constexpr (NDENS) {
       // own-material number density: the relative rate of a particle at a material interface
       // is the one-sided estimate of its own material (the other material's particles take no
       // part in its density rate: added on top of the normalised own-material part they
       // counted the divergence twice, the air next to tin at 9.2 instead of 6.5 kg/m^3)
       if (mat[type[j]] == mati) {
-        const double w = wn * CSPH::Kernel<KERNEL>::f(r * hi);
+        const double w = bw[k];
         ni += w;
         // and the pair's part of the sum's change over the drift, W(r) - W(r before), at this
         // step's h. A pair that left the support during the drift is not in range: its W
         // before was within (drift/h)^4 of 0 (the kernels vanish to fourth order at q = 2)
-        const double *dj = drift0 + 3 * j;
-        const double ox = x0[3 * j] - xi - (dj[0] - di[0]);
-        const double oy = x0[3 * j + 1] - yi - (dj[1] - di[1]);
-        const double oz = D3 ? x0[3 * j + 2] - zi - (dj[2] - di[2]) : 0.0;
-        const double qo = std::sqrt(ox * ox + oy * oy + oz * oz) * hi;
-        const double dw = w - (qo < CSPH::KERNEL_SUPPORT ? wn * CSPH::Kernel<KERNEL>::f(qo) : 0.0);
+        const double dw = w - (bo[k] < CSPH::KERNEL_SUPPORT ? bwo[k] : 0.0);
         dni += dw;
         if (scatter || j < nlocal) {
           rr[NRATE * j + RATE_N] += w;
@@ -164,15 +209,13 @@ inline int PairCSPH::gather(int ii, int i, int *oj, double *og)
         }
       }
     }
-    const double rinv = 1.0 / r;
-    const double G = gn * CSPH::Kernel<KERNEL>::g(r * hi);
     if constexpr (OUT) {
       double *g = og + S * k;
-      g[PG_RINV] = rinv;
-      g[PG_G] = G;
-      if constexpr (OUT == 3) wout[k] = wn * CSPH::Kernel<KERNEL>::f(r * hi);
+      g[PG_RINV] = bri[k];
+      g[PG_G] = bg[k];
+      if constexpr (OUT == 3) wout[k] = bw[k];
       if constexpr (OUT == 2) {
-        const double w = wn * CSPH::Kernel<KERNEL>::f(r * hi);
+        const double w = bw[k];
         rhoi += (rmass ? rmass[j] : mass[type[j]]) * w;
         if (scatter || j < nlocal) rho[j] += mi * w;
       }
@@ -180,8 +223,6 @@ inline int PairCSPH::gather(int ii, int i, int *oj, double *og)
       bdx[k] = x0[3 * j] - xi;
       bdy[k] = x0[3 * j + 1] - yi;
       if (D3) bdz[k] = x0[3 * j + 2] - zi;
-      bri[k] = rinv;
-      bg[k] = G;
     }
   }
   if constexpr (OUT == 2) rho[i] += rhoi;
