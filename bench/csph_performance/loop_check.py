@@ -4,7 +4,7 @@
 Runs a small periodic two-type gas with a random velocity field (Mach ~0.25, so limiters and
 the Riemann solvers all act) for every variant: 2-D/3-D x order/solver/limiter x density
 closure x (default, h adaptive, newton off, cubic, wendland/c4, wall, correction kernel at
-order 2), 30 steps, and keeps the
+order 2), and the package default (pair_style csph with no keyword) per closure, 30 steps, and keeps the
 thermo of compute csph/totals printed with 17 digits.  Save with the old plugins, compare with
 the new:
 
@@ -40,6 +40,10 @@ def variants():
                     if extra == "kgc" and order == 1:
                         continue    # the kernel correction needs order 2
                     yield dim, order, lim, solver, dens, extra
+        # the package default: pair_style csph with no keyword (hllc, order 2, van Leer, the
+        # kernel correction, h adaptive), once per density closure
+        for dens in ("continuity", "summation", "riemann"):
+            yield dim, 2, "vanleer", "hllc", dens, "default"
 
 
 # (dim, order, limiter, solver, density, extra): each solver, limiter, closure, kernel and option
@@ -78,6 +82,7 @@ def deck(dim, order, lim, solver, dens, extra):
         f"fix hub all csph density {dens}", "fix eos all csph/eos 1*2 ideal/gas 1.4",
         "set type 1 d_csph_rho 1.0", "set type 2 d_csph_rho 2.0",
         "set type 1 d_csph_e 2.5", "set type 2 d_csph_e 1.0",
+        "pair_style csph" if extra == "default" else
         f"pair_style csph kernel {ker} solver {solver} order {order}"
         + (f" limiter {lim}" if lim else "") + (" h adaptive 1.3" if extra == "hadapt" else "")
         + (f" wall xlo 0.0 wall xhi {n}.0" if extra == "wall" else "")
