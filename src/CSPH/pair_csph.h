@@ -158,8 +158,11 @@ class PairCSPH : public Pair {
   void count_broken();
   // the in-range neighbours of the particle being processed, as arrays (refilled for every i,
   // so they stay in L1): the range test is branch-free and the pair loops run over pairs that
-  // interact only. Rows of nbcap: dx dy dz r^2 1/r G h_ij
-  enum { NB_DX = 0, NB_DY, NB_DZ, NB_RSQ, NB_RINV, NB_G, NB_H, NB_FIELDS };
+  // interact only. Rows of nbcap: dx dy dz r^2 1/r G h_ij, then gather's per-pair values of
+  // the lanes (1/h_ij, the normalisations of G and W, W, q before the drift, W there; room
+  // for one pad pair)
+  enum { NB_DX = 0, NB_DY, NB_DZ, NB_RSQ, NB_RINV, NB_G, NB_H, NB_HI, NB_GN, NB_WN, NB_W, NB_OLD,
+         NB_WOLD, NB_FIELDS };
   int nbcap;
   int *nbj;
   std::vector<char> type_uniform;    // per type: one cut-off and h for all its pairs
@@ -255,7 +258,27 @@ class PairCSPH : public Pair {
   template <class FLUX, int RECON, int SOLVER> Loop pick_stored_eval(int) const;
   template <int KERNEL> void density_start();
   void density_finish();
+  // order 2: the particle gradients, gradients() = the sums of every list entry
+  // (gradient_sums) then gradients_end (reverse comm, correction, forward comm). The fluid runs
+  // with density continuity or riemann take the sums inside collect_pairs, right after each
+  // entry's pairs are gathered (fused_sums): the pairs are still in L1 then, one pass over the
+  // stored pairs less
   template <int FLAGS> void gradients();
+  template <int FLAGS> void gradient_sums(int i, const int *jl, const double *pg, int n);
+  template <int FLAGS> void gradients_end();
+  using GradientSums = void (PairCSPH::*)(int, const int *, const double *, int);
+  struct GradientPass {
+    Loop all;
+    GradientSums sums;
+    Loop end;
+  };
+  template <int FLAGS> static GradientPass gradient_pass()
+  {
+    return {&PairCSPH::gradients<FLAGS>, &PairCSPH::gradient_sums<FLAGS>,
+            &PairCSPH::gradients_end<FLAGS>};
+  }
+  GradientPass select_gradients() const;
+  GradientSums fused_sums = nullptr;
   template <int HVAR>
   inline bool pair_kernel(int i, int j, int itype, int jtype, double rsq, double &hi,
                           double &gn) const
