@@ -3,6 +3,10 @@
     LAMMPS_PLUGIN_PATH=... build/venv/bin/python bench/vd3/variants.py expand TAG sigma 0.7 ... thresh 1.03
     (TAG alone with no keywords runs the method TAG of in.vd3_bench, e.g. rcb; a TAG starting
     with "wall" installs 'vd3 images no', with "rand" 'vd3 init random 7')
+    options before PROBLEM: --nchunk N: N runs of 300 steps (default 10); prints the largest
+    ghost count of every chunk (the cells' shape over a long run). --seed S: velocity seed S
+    instead of 87287. --jitter S: the lattice start displaced by up to 1e-6 sigma (seed S), so
+    that no atom lies exactly on a face of the starting cells
 """
 import sys, json
 sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent))
@@ -11,8 +15,13 @@ import numpy as np
 import run_bench as rb
 from csph_vd3.runner import run_lammps
 
-def exp(problem, tag, args, nprocs=8, nchunk=10, chunk=300):
+def exp(problem, tag, args, nprocs=8, nchunk=10, chunk=300, seed=None, jitter=None):
     deck = (rb.HERE / "in.vd3_bench").read_text()
+    if seed:
+        deck = deck.replace("87287", str(seed))
+    if jitter:
+        for create in ('"create_atoms 1 region mat" &', '"create_atoms 1 box" &'):
+            deck = deck.replace(create, create + f'\n  "displace_atoms all random 1e-6 1e-6 0 {jitter} units box" &')
     install = ("vd3 images no" if tag.startswith("wall") else
                "vd3 init random 7" if tag.startswith("rand") else "vd3")
     deck = deck.replace('if "${method} == brick"', f'if "${{method}} == vd3x" then &\n  "{install}" &\n  "fix bal all vd3/balance ${{rebalance}} {args}"\nif "${{method}} == brick"')
@@ -35,8 +44,12 @@ def exp(problem, tag, args, nprocs=8, nchunk=10, chunk=300):
                costpct=100 * cost / sum(loops))
     print(problem, tag, args, " ".join(f"{k}={v:.3f}" for k, v in out.items()), flush=True)
     print("   moved", mv, "\n   imb", [round(x, 3) for x in imb], flush=True)
+    print("   ghost max", [round(g[1]) for g in ngh], flush=True)
     return out
 
 if __name__ == "__main__":
-    problem, tag = sys.argv[1], sys.argv[2]
-    exp(problem, tag, " ".join(sys.argv[3:]))
+    argv, opt = sys.argv[1:], {"nchunk": 10, "seed": None, "jitter": None}
+    while argv[0].startswith("--"):
+        opt[argv[0][2:]], argv = int(argv[1]), argv[2:]
+    problem, tag = argv[0], argv[1]
+    exp(problem, tag, " ".join(argv[2:]), **opt)

@@ -47,6 +47,7 @@ class FixVD3Balance : public Fix {
   int grid_last;    // the last move balanced: reduce the grid with the gather
   double local_load_last;
   double sigma, flow, thresh, compact, cap, gain;
+  double pull;    // centroidal move: fraction of the way to the centroid at a run's move
   bool thresh_given = false;    // thresh was given (the default depends on the move)
   std::string varname, cellfile;
   int ivar;

@@ -102,6 +102,48 @@ def test_move_keywords_select_and_refuse(run, tmp_path):
     assert "sigma belongs to move shift" in res.stdout + res.stderr
     res = run(LJ_MELT + "vd3\nfix b all vd3/balance 10 move sideways\n", nprocs=1)
     assert "move must be centroidal or shift, not sideways" in res.stdout + res.stderr
+    # pull is the centroidal move's: out of [0,1] and with the shift move refused by name
+    res = run(LJ_MELT + "vd3\nfix b all vd3/balance 10 pull 1.5\n", nprocs=1)
+    assert "pull must be in [0,1], not 1.5" in res.stdout + res.stderr
+    res = run(LJ_MELT + "vd3\nfix b all vd3/balance 10 sigma 0.5 pull 0.2\n", nprocs=1)
+    assert "pull belongs to move centroidal, not move shift" in res.stdout + res.stderr
+
+
+def generators_after_moves(path):
+    """per snapshot of a cells file after the one at setup: {rank: (gx, gy)}"""
+    snaps, cur = [], None
+    for line in path.read_text().splitlines():
+        if line.startswith("ITEM"):
+            cur = {}
+            snaps.append(cur)
+        elif line.startswith("cell ") and cur is not None:
+            f = line.split()
+            cur[int(f[1])] = (float(f[2]), float(f[3]))
+    return snaps[1:]
+
+
+def test_pull_moves_the_generators_of_a_run_toward_their_atoms(run, tmp_path):
+    # the jet scene, 400 steps, a move every 100: with the default (pull 0.3) the moves of the
+    # run take the generators toward their atoms' centroids; pull 0.3 given is the default to
+    # the bit; with pull 0 only the power weights change (no cell is emptied here, so no split
+    # relocates a generator), and the cells stay balanced all the same
+    def cells(args, name):
+        cwd = tmp_path / name
+        res = run(DECK, nprocs=8, cwd=cwd, variables={
+            "scene": "jet", "method": "vd3x", "nsteps": 400, "args": args + " cells cells.txt"})
+        assert res.ok, res.stdout[-2000:]
+        return (cwd / "cells.txt").read_text(), generators_after_moves(cwd / "cells.txt"), \
+            owner_history(cwd / "owners.dump", 100, 8)
+    default, moved, _ = cells("", "default")
+    given, _, _ = cells("pull 0.3", "given")
+    assert given == default
+    _, still, hist = cells("pull 0", "still")
+    assert len(moved) == len(still) == 4    # the moves at steps 100-400
+    shift = max(abs(a[r][k] - b[r][k]) for a, b in zip(moved, moved[1:]) for r in a for k in (0, 1))
+    assert shift > 0.05, moved
+    for a, b in zip(still, still[1:]):
+        assert a == b
+    assert max(h[0] for h in hist) <= 1.05, hist
 
 
 DEFAULT_CASES = {
