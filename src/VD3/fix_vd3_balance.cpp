@@ -44,7 +44,7 @@ static void merge_split(void *in, void *inout, int *len, MPI_Datatype *)
 
 FixVD3Balance::FixVD3Balance(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), mode(-1), measure(COUNT), power(0), scale_distance(0), face_area(0), niter(-1), ninitial(-1), nlloyd(0),
-    initial_done(0), ngrid(0), grid_last(1), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.03), compact(0.0), cap(0.25), gain(0.25), pull(0.3), ivar(-1),
+    initial_done(0), ngrid(0), grid_last(1), local_load_last(0.0), sigma(0.5), flow(-1.0), thresh(1.03), compact(0.0), cap(0.25), gain(0.25), pull(0.1), ivar(-1),
     imbalance(1.0), migrated(0.0), ghostmax(0.0), ghostsum(0.0), nlocalmin(0.0), nlocalmax(0.0), nrebalance(0.0), cost(0.0), waited(0.0),
     work_last(0.0), wall_last(0.0), followed(0.0), pending(0), stale(0), cellfp(nullptr)
 {
@@ -550,15 +550,17 @@ void FixVD3Balance::box_drift()
 
 /* ----------------------------------------------------------------------
    the centroidal move's constants, measured on bench/vd3 (8 ranks, rebalancing every 100 steps;
-   atoms changing owner per 100 steps, rcb = 1): a rebalance moves the generators 0.3 of the way
-   to their atoms' centroids once (the default of the keyword pull, set in the constructor),
-   then only the weights change, at half the balancing change (VD3::centroidal_step). All the
-   way and at every step: 2-d expansion 72 atoms per 100 steps (0.33); all the way at the first
-   step only: 41 (0.19); 0.3 and half the weight change: 34 (0.15), blast 70 (0.13), at
-   imbalance 1.022 and 1.011. Without the pull (pull 0) a 2-d jet leaving a slab moves 4.2
-   atoms per rebalance instead of 31 over 3 000 steps, but over 15 000 its imbalance drifts to
-   1.05 (max 1.13) with reshuffles of up to 1 314 of its 2 100 atoms, and the expansion ends
-   with 40 % more ghosts (bench/vd3/README.md)
+   atoms changing owner per 100 steps, rcb = 1): a rebalance moves the generators a fraction of
+   the way to their atoms' centroids once (the keyword pull, default 0.1, set in the
+   constructor), then only the weights change, at half the balancing change
+   (VD3::centroidal_step). All the way and at every step: 2-d expansion 72 atoms per 100 steps
+   (0.33); all the way at the first step only: 41 (0.19); 0.3 and half the weight change: 34
+   (0.15), blast 70 (0.13), at imbalance 1.022 and 1.011. The pull 0.3 -> 0.1 (main's exact
+   lattice start): jet leaving a slab 30.9 -> 21 moved per rebalance over 3 000 steps and 16.8
+   -> 12.7 over 15 000 (imbalance 1.027 -> 1.026), expansion 57.4 -> 41.0, blast 152 -> 63, at
+   the same ghosts over 15 000 steps; without the pull (pull 0) the jet's imbalance drifts to
+   1.05 (max 1.13) over 15 000 steps with reshuffles of up to 1 314 of its 2 100 atoms, and
+   the expansion ends with 40 % more ghosts (bench/vd3/README.md)
 ------------------------------------------------------------------------- */
 
 static constexpr double WEIGHT_GAIN = 0.5;

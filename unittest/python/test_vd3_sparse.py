@@ -56,6 +56,10 @@ def test_sparse_defaults_balance_with_little_migration(run, tmp_path, scene, ste
     # no rebalance changes the owner of more than 5 % of the atoms (the former recommended
     # line moved 86 % at every rebalance of the disk)
     assert moved.max() <= 0.05 * natoms, moved
+    if scene == "jet":
+        # the pull of the run's moves sweeps the slab's crystal through faces: 16.6 atoms per
+        # rebalance over these 1 500 steps with the default pull 0.1, 32.3 with pull 0.3
+        assert moved.mean() <= 24, moved
 
 
 # a 2-d periodic box of 48.0 x 41.6 with a hexagonal LJ crystal in the region `mat`
@@ -123,8 +127,8 @@ def generators_after_moves(path):
 
 
 def test_pull_moves_the_generators_of_a_run_toward_their_atoms(run, tmp_path):
-    # the jet scene, 400 steps, a move every 100: with the default (pull 0.3) the moves of the
-    # run take the generators toward their atoms' centroids; pull 0.3 given is the default to
+    # the jet scene, 400 steps, a move every 100: with the default (pull 0.1) the moves of the
+    # run take the generators toward their atoms' centroids; pull 0.1 given is the default to
     # the bit; with pull 0 only the power weights change (no cell is emptied here, so no split
     # relocates a generator), and the cells stay balanced all the same
     def cells(args, name):
@@ -135,7 +139,7 @@ def test_pull_moves_the_generators_of_a_run_toward_their_atoms(run, tmp_path):
         return (cwd / "cells.txt").read_text(), generators_after_moves(cwd / "cells.txt"), \
             owner_history(cwd / "owners.dump", 100, 8)
     default, moved, _ = cells("", "default")
-    given, _, _ = cells("pull 0.3", "given")
+    given, _, _ = cells("pull 0.1", "given")
     assert given == default
     _, still, hist = cells("pull 0", "still")
     assert len(moved) == len(still) == 4    # the moves at steps 100-400
