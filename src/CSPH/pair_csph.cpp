@@ -48,7 +48,7 @@ static const char *const SOLVER_NAMES[] = {"acoustic", "impedance", "hllc", "exa
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
     comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), ngrad(ngrad_of(true, true)), grad(nullptr), pk(nullptr),
-    nrate_comm(NRATE), rates(nullptr), vsig(nullptr), dnk(nullptr), nmax_solid(0), qs(nullptr), vgrad(nullptr), fracture(false), nkept(0.0), fix_history(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), range_nall(-1), art_eps(ART_EPS_DEFAULT), hatom(nullptr), eta(ETA_DEFAULT),
+    nrate_comm(NRATE), rates(nullptr), vsig(nullptr), dnk(nullptr), ncross(nullptr), cross_material(false), nmax_solid(0), qs(nullptr), vgrad(nullptr), fracture(false), nkept(0.0), fix_history(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), range_nall(-1), art_eps(ART_EPS_DEFAULT), hatom(nullptr), eta(ETA_DEFAULT),
     eta_set(ETA_DEFAULT), h_given(false), hmin(HMIN_DEFAULT), hmax(HMAX_DEFAULT), expansion(EXPAND_ISOTROPIC), knorm(0.0), kself(0.0),
     dimension(3)
 {
@@ -91,6 +91,7 @@ PairCSPH::~PairCSPH()
   memory->destroy(rates);
   memory->destroy(vsig);
   memory->destroy(dnk);
+  memory->destroy(ncross);
   memory->destroy(hatom);
   memory->destroy(nbj);
   memory->destroy(nbd);

@@ -118,6 +118,13 @@ class PairCSPH : public Pair {
   // drift, sum_j W(r_ij) - W(r_ij before) (FixCSPH::kernel_sum_ratio), beside the rate rows so
   // that they stay 4 doubles wide
   double *dnk;
+  // continuity with more than one material (cross_material), per atom (local + ghost): the
+  // kernel sum of the pairs of two materials, each neighbour j of another material counted as
+  // the V_j / V_i particles of i's own material that would fill its volume; added to n_i in
+  // compute(), where a particle with such pairs takes the rate (pair_csph_flux.h, its pairs of
+  // two materials at the contact velocity)
+  double *ncross;
+  bool cross_material;
   // solids (some type has strength): per atom (local + ghost) the deviatoric stress of the
   // evaluation state S xx yy zz xy xz yz, the shear impedance sqrt(G rho) (0: a fluid
   // particle) and the velocity gradient of the last evaluation (the tangential reconstruction),

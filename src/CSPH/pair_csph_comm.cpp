@@ -41,6 +41,7 @@ int PairCSPH::pack_reverse_comm(int n, int first, double *buf)
       for (int a = 0; a < nrate_comm; a++) buf[m++] = rates[i][a];
       buf[m++] = vsig[i];
       if (hub->continuity()) buf[m++] = dnk[i];
+      if (cross_material) buf[m++] = ncross[i];
     } else if (comm_mode == COMM_RHO) {
       buf[m++] = rho[i];
     } else if (comm_mode == COMM_VGRAD) {
@@ -71,6 +72,7 @@ void PairCSPH::unpack_reverse_comm(int n, int *list, double *buf)
       vsig[j] = MAX(vsig[j], buf[m]);    // a maximum, not a sum
       m++;
       if (hub->continuity()) dnk[j] += buf[m++];
+      if (cross_material) ncross[j] += buf[m++];
     } else if (comm_mode == COMM_RHO) {
       rho[j] += buf[m++];
     } else if (comm_mode == COMM_VGRAD) {

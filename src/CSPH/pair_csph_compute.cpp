@@ -285,11 +285,14 @@ void PairCSPH::compute(int eflag, int vflag)
     memory->destroy(rates);
     memory->destroy(vsig);
     memory->destroy(dnk);
+    memory->destroy(ncross);
     memory->create(pk, nmax_pack, NPACK, "csph:pack");
     memory->create(rates, nmax_pack, NRATE, "csph:rates");
     memory->create(vsig, nmax_pack, "csph:vsig");
     memory->create(dnk, nmax_pack, "csph:dnk");
+    memory->create(ncross, nmax_pack, "csph:ncross");
   }
+  cross_material = hub->continuity() && hub->materials().count() > 1;
   {
     const double *rho = hub->rho_eval();
     const double *p = hub->p();
@@ -315,6 +318,7 @@ void PairCSPH::compute(int eflag, int vflag)
       memset(&rates[0][0], 0, sizeof(double) * NRATE * nall);
       memset(vsig, 0, sizeof(double) * nall);
       memset(dnk, 0, sizeof(double) * nall);
+      if (cross_material) memset(ncross, 0, sizeof(double) * nall);
     }
   }
   if (eta > 0.0) update_range_list();
@@ -364,7 +368,7 @@ void PairCSPH::compute(int eflag, int vflag)
     comm_mode = COMM_RATES;
     nrate_comm = kgc_active() ? NRATE : RATE_DC;
     // and the signal speed, and with continuity the kernel sum's change
-    comm->reverse_comm(this, nrate_comm + 1 + (hub->continuity() ? 1 : 0));
+    comm->reverse_comm(this, nrate_comm + 1 + (hub->continuity() ? 1 : 0) + (cross_material ? 1 : 0));
   }
   if (hub->strength()) {
     if (force->newton_pair) {
@@ -398,7 +402,8 @@ void PairCSPH::compute(int eflag, int vflag)
       } else {
         self = wnorm[type[i]][type[i]] * kself;
       }
-      const double n = rates[i][RATE_N] + self;
+      double n = rates[i][RATE_N] + self;
+      if (cross_material) n += ncross[i];
       if (kgc) {
         // correction kernel: the linear-exact rate where the flow is smooth (csph_correction.h)
         const double hi = eta > 0.0 ? hatom[i] : h[type[i]][type[i]];
@@ -414,7 +419,11 @@ void PairCSPH::compute(int eflag, int vflag)
       // the density update of the step (FixCSPH::kernel_sum_ratio): the own-material kernel
       // sum after the drift over the sum before it
       const bool solid = qsolid && qsolid[NQS * i + QS_ZS] > 0.0;
-      ratio[i] = smooth || solid ? 0.0 : n / (n - dnk[i]);
+      // a particle with neighbours of another material takes the rate too: the volume its
+      // pairs of two materials give it moves with their contact velocities, not with the
+      // other material's particles (csph_method.rst, "Material interface")
+      const bool interface = cross_material && ncross[i] > 0.0;
+      ratio[i] = smooth || solid || interface ? 0.0 : n / (n - dnk[i]);
     } else {
       drho[i] = rates[i][RATE_D];
     }

@@ -362,6 +362,18 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
               ndci += G * rate(gi + GN);
               gdc = G * rate(gf + NG * j + GN);
             }
+          } else {
+            // a pair of two materials: the V_j / V_i particles of i's material that j stands
+            // for in n_i (the range scan) approach i as the contact does, at 2 (u_i - u*) (the
+            // mirror of i about the contact), and likewise for j. Without it the particle's
+            // density saw only its own material and not the other one pressing on it: a water
+            // row under copper kept ~1000 kg/m^3 against 1360 behind it, its pressure low, and
+            // the copper ran into the water (the water 14 % below the impedance match); with the
+            // particles' own velocities instead of u* (their positions) the heavy side
+            // overran the light one as well (csph_method.rst, "Material interface")
+            const double rv = qj[PVOL] / qi[PVOL];
+            ndi += 2.0 * G * (ui - us) * rv;
+            gdu = 2.0 * G * (us - uj) / rv;
           }
         } else {
           // density riemann: the neighbour's volume and the contact velocity

@@ -125,6 +125,10 @@ inline int PairCSPH::gather(int ii, int i, int *oj, double *og)
   const double *drift0 = NDENS ? hub->drift()[0] : nullptr;
   const double *di = NDENS ? drift0 + 3 * i : nullptr;
   double dni = 0.0;
+  // pairs of two materials (more than one material): i's volume, j's in the loop
+  const double *pk0 = NDENS ? pk[0] : nullptr;
+  const double vi = NDENS ? pk0[NPACK * i + PVOL] : 0.0;
+  double nxi = 0.0;    // sum_j V_j W_ij over the other materials
   for (int k = 0; k < n; k++) {
     const int j = bj[k];
     const double r = std::sqrt(brsq[k]);
@@ -162,6 +166,14 @@ inline int PairCSPH::gather(int ii, int i, int *oj, double *og)
           rr[NRATE * j + RATE_N] += w;
           dnk[j] += dw;
         }
+      } else {
+        // a pair of two materials: j counts as the V_j / V_i particles of i's material that
+        // would fill its volume (and i in j's sum as V_i / V_j), so that n_i is the sum of a
+        // complete neighbourhood; its rate is the flux loop's, at the contact velocity
+        const double w = wn * CSPH::Kernel<KERNEL>::f(r * hi);
+        const double vj = pk0[NPACK * j + PVOL];
+        nxi += w * vj;
+        if (scatter || j < nlocal) ncross[j] += w * (vi / vj);
       }
     }
     const double rinv = 1.0 / r;
@@ -188,6 +200,7 @@ inline int PairCSPH::gather(int ii, int i, int *oj, double *og)
   if constexpr (NDENS) {
     rr[NRATE * i + RATE_N] += ni;
     dnk[i] += dni;
+    if (nxi > 0.0) ncross[i] += nxi / vi;
   }
   return n;
 }

@@ -520,28 +520,47 @@ def test_solid_into_fluid(run):
     assert rows[-1]["v_pwater"] > 1e9    # the water is shocked
 
 
-@pytest.mark.parametrize("density", [
-    "riemann",
-    pytest.param("continuity", marks=pytest.mark.xfail(
-        strict=True, reason="density continuity (the default) at a copper-water interface "
-        "(density ratio 8.9): the copper row at the interface falls to 0.55 of the copper behind it "
-        "(5005 against 9106 kg/m^3), the interface speeds differ (921 vs 860 m/s) "
-        "and the water behind the shock is 14 % below the impedance match (CSPH accuracy issue)"))])
-def test_solid_into_fluid_impedance_match(run, density):
-    """Cu (von Mises) at 1 km/s onto water: the water pressure behind the shock against the
-    impedance match; density riemann: -3 %, interface speeds continuous (915-916 m/s against
-    916.2)"""
+# water pressure behind the shock against the impedance match, measured at dx = 25 um (the
+# deck's): continuity -0.97 % (-14.3 % before the pairs of two materials entered its sums at
+# the contact velocity), riemann -3.0 %; bench/csph_solids/README.md has 20/40/80 per mm
+IMPEDANCE_BOUND = {"continuity": 0.02, "riemann": 0.04}
+
+
+@pytest.mark.parametrize("density", ["continuity", "riemann"])
+def test_solid_into_fluid_impedance_match(run, tmp_path, density):
+    """Cu (von Mises) at 1 km/s onto water (density ratio 8.9): the water pressure behind the
+    shock against the impedance match (3.123 GPa, interface 916.2 m/s); the interface is sharp
+    (no copper particle beyond the first water row), the rows on both sides of it move at the
+    contact speed and the first water row is compressed as the water behind it. With
+    continuity before the fix: the first water row at 979 kg/m^3 (1360 behind it), the water
+    at 838-866 m/s against the copper's 920, a copper row inside the water, -14 %."""
     V, y = 1000.0, 0.12e9
     u, p_ref = impedance_match(V, y, WATER)
     text = plate_into_water(V, f"von/mises {G_CU:g} {y:g}", WATER).replace(
         "fix hub all csph\n", f"fix hub all csph density {density}\n")
     assert f"density {density}" in text
-    res = run(text)
-    assert res.ok
+    text += "write_dump all custom final.dump id type x vx d_csph_rho modify sort id\n"
+    res = run(text, cwd=tmp_path)
+    assert res.ok, res.stdout[-3000:] + res.stderr[-2000:]
     pw = res.thermo[-1][-1]["v_pwater"]
+    d = np.loadtxt(tmp_path / "final.dump", skiprows=9)
+    cu, water = d[d[:, 1] == 1], d[d[:, 1] == 2]
+    dx = 2.5e-5
+    # the rows at the interface (10 particles each) and the water 1-5 rows ahead of it
+    front = cu[cu[:, 2] > cu[:, 2].max() - 0.5 * dx]
+    first = water[water[:, 2] < water[:, 2].min() + 0.5 * dx]
+    ahead = water[(water[:, 2] > water[:, 2].min() + 0.5 * dx) & (water[:, 2] < water[:, 2].min() + 5 * dx)]
     print(f"\ndensity {density}: water behind the shock {pw / 1e9:.3f} GPa, impedance match "
-          f"{p_ref / 1e9:.3f} GPa ({pw / p_ref - 1:+.2%}; interface speed {u:.1f} m/s)")
-    assert abs(pw / p_ref - 1.0) < 0.04
+          f"{p_ref / 1e9:.3f} GPa ({pw / p_ref - 1:+.2%}); interface rows at "
+          f"{front[:, 3].mean():.1f} (copper) and {first[:, 3].mean():.1f} m/s (water) against "
+          f"{u:.1f}; first water row {first[:, 4].mean():.0f} kg/m^3, the next four "
+          f"{ahead[:, 4].mean():.0f}")
+    assert cu[:, 2].max() < water[:, 2].min()    # no copper in the water
+    assert len(front) == 10 and len(first) == 10
+    for row in (front, first):
+        assert abs(row[:, 3].mean() / u - 1.0) < 0.01
+    assert abs(first[:, 4].mean() / ahead[:, 4].mean() - 1.0) < 0.02
+    assert abs(pw / p_ref - 1.0) < IMPEDANCE_BOUND[density]
 
 
 def test_flyer_plate_scene():

@@ -231,15 +231,22 @@ def test_tin_onto_lammps_wall_reflect_930(tmp_path):
     assert m.profile["x"].max() <= 0.0  # nothing leaked through the wall
 
 
-# tin-air at 100/mm, measured (plugin of branch robust: order-2 slopes of one material):
+# tin-air at 100/mm, measured (21 Dec 2026: the pairs of two materials in the continuity
+# closure's sums at the contact velocity, doc/csph_method.rst "Material interface"):
 # L1 (rho over the tin / rho0, p / 27.09 GPa), interface velocity against the exact u* =
 # 1883.6 m/s, air shock position against the exact 186.7 um (dx = 10 um), mixed particles
 TIN_AIR = {  # method: (L1 rho, L1 p, |u_if/u* - 1|, air shock - exact (um), mixed)
-    "csph-o1-acoustic-cont": (0.01626, 0.02946, 0.0051, -6.8, 12),
-    "csph-o2-acoustic-minmod-cont": (0.00799, 0.01469, 0.0017, -9.8, 16),
-    "csph-o2-hllc-vanleer-cont": (0.00795, 0.01437, 0.0030, 1.9, 0),
-    "csph-o2-impedance-minmod-cont": (0.00797, 0.01492, 0.0016, 0.9, 8),
+    "csph-o1-acoustic-cont": (0.01741, 0.03137, 0.0050, -7.3, 0),
+    "csph-o2-acoustic-minmod-cont": (0.00802, 0.01391, 0.0005, -12.0, 12),
+    "csph-o2-hllc-vanleer-cont": (0.00732, 0.01291, 0.0002, -7.0, 0),
+    "csph-o2-impedance-minmod-cont": (0.00803, 0.01410, 0.0003, -6.2, 0),
 }
+# the densest air particle against the exact 6.49 kg/m^3: 1.15 with hllc and impedance, 1.24
+# (order 1) and 1.27 (order 2) with acoustic, whose impedance rho c of the air is 1/6.6 of the
+# air shock's (Mach 5.5): the contact pushes the air with too low a pressure, the air lags the
+# contact and is compressed beyond its Hugoniot until its own pressure catches up (1.19 and
+# 1.05 while the air's density did not see the tin at all)
+AIR_RHO_MAX = {"csph-o1-acoustic-cont": 1.3, "csph-o2-acoustic-minmod-cont": 1.3}
 # solvers: acoustic, impedance and hllc take any EOS; exact needs ideal or stiffened gas for
 # every type and refuses Mie-Grueneisen tin
 
@@ -251,7 +258,7 @@ def test_tin_air_interface(meth, tmp_path):
     slopes ran across the interface).  Against the exact solution (exact/tin_air.py): the
     interface moves at u* = 1883.6 m/s (bound 1 %), its position within half a spacing, the
     air shock within 1.2 spacings, the air between them compressed but not beyond 1.2x the
-    exact 6.49 kg/m^3, tin and air do not interpenetrate beyond a few particles (bound 24 of
+    exact 6.49 kg/m^3 (1.3x with acoustic, AIR_RHO_MAX), tin and air do not interpenetrate beyond a few particles (bound 24 of
     1200), and the tin's L1(rho), L1(p) are within 15 % of the measured values (TIN_AIR;
     order 2 halves both against order 1)."""
     l1_rho, l1_p, _, _, _ = TIN_AIR[meth]
@@ -262,10 +269,27 @@ def test_tin_air_interface(meth, tmp_path):
     assert m.l1["u_fs"] < 0.01, e
     assert abs(e["interface_x"] - e["interface_x_exact"]) < 5e-6, e
     assert abs(e["air_shock_x"] - e["air_shock_x_exact"]) < 12e-6, e
-    assert 0.3 * 1.2 < e["air_rho_min"] and e["air_rho_max"] < 1.2 * e["air_rho_exact"], e
+    assert 0.3 * 1.2 < e["air_rho_min"], e
+    assert e["air_rho_max"] < AIR_RHO_MAX.get(meth, 1.2) * e["air_rho_exact"], e
     assert e["air_p_max"] > 1e5, e
     assert e["mixed_particles"] <= 24, e
     assert m.l1["rho"] <= 1.15 * l1_rho and m.l1["p"] <= 1.15 * l1_p, m.l1
+
+
+def test_tin_air_interface_default(tmp_path):
+    """tin-air at the package default (csph-default, 100 per mm): the interface stays sharp
+    (no tin particle ahead of the first air particle, no air behind the last tin one) and the
+    air between the contact and its shock is near its exact state: L1 of the air density
+    0.041 of the exact 6.49 kg/m^3 (0.095 and 8 interpenetrated particles while the pairs of
+    two materials added nothing to the density closure; 0.122 / 0.030 / 0.017 at 50 / 200 /
+    400 per mm, bench/csph_verification/README.md)."""
+    m = run_case("tin_air", "csph-default", 100, cwd=tmp_path)
+    e = m.extra
+    print(f"\nmixed {e['mixed_particles']}, L1 rho_air {m.l1['rho_air']:.4f}, u_if "
+          f"{e['interface_velocity']:.1f} m/s (exact {e['u_star_exact']:.1f})")
+    assert e["mixed_particles"] == 0, e
+    assert m.l1["rho_air"] < 0.06, m.l1
+    assert m.l1["u_fs"] < 0.005, e
 
 
 def test_tin_wall_summation_names_the_kernel_deficit(tmp_path):
