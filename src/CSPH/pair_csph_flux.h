@@ -371,9 +371,10 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
             // the copper ran into the water (the water 14 % below the impedance match); with the
             // particles' own velocities instead of u* (their positions) the heavy side
             // overran the light one as well (csph_method.rst, "Material interface")
-            const double rv = qj[PVOL] / qi[PVOL];
-            ndi += 2.0 * G * (ui - us) * rv;
-            gdu = 2.0 * G * (us - uj) / rv;
+            // (each side's ratio by its own division: with newton off the pair is computed
+            // again on the ghost's rank, sides swapped, and must give the same numbers)
+            ndi += 2.0 * G * (ui - us) * (qj[PVOL] / qi[PVOL]);
+            gdu = 2.0 * G * (us - uj) * (qi[PVOL] / qj[PVOL]);
           }
         } else {
           // density riemann: the neighbour's volume and the contact velocity

@@ -128,7 +128,7 @@ inline int PairCSPH::gather(int ii, int i, int *oj, double *og)
   // pairs of two materials (more than one material): i's volume, j's in the loop
   const double *pk0 = NDENS ? pk[0] : nullptr;
   const double vi = NDENS ? pk0[NPACK * i + PVOL] : 0.0;
-  double nxi = 0.0;    // sum_j V_j W_ij over the other materials
+  double nxi = 0.0;    // sum_j (V_j / V_i) W_ij over the other materials
   for (int k = 0; k < n; k++) {
     const int j = bj[k];
     const double r = std::sqrt(brsq[k]);
@@ -172,7 +172,7 @@ inline int PairCSPH::gather(int ii, int i, int *oj, double *og)
         // complete neighbourhood; its rate is the flux loop's, at the contact velocity
         const double w = wn * CSPH::Kernel<KERNEL>::f(r * hi);
         const double vj = pk0[NPACK * j + PVOL];
-        nxi += w * vj;
+        nxi += w * (vj / vi);
         if (scatter || j < nlocal) ncross[j] += w * (vi / vj);
       }
     }
@@ -200,7 +200,7 @@ inline int PairCSPH::gather(int ii, int i, int *oj, double *og)
   if constexpr (NDENS) {
     rr[NRATE * i + RATE_N] += ni;
     dnk[i] += dni;
-    if (nxi > 0.0) ncross[i] += nxi / vi;
+    if (nxi > 0.0) ncross[i] += nxi;
   }
   return n;
 }
