@@ -18,8 +18,9 @@ import math
 import numpy as np
 import pytest
 
-from csph_vd3.cases.solids import (C0_CU, C_L, C_S, CU_EOS, G_CU, RHO_CU, box, ke_minimum,
-                                   flyer_plate, material, plate_into_water,
+from csph_vd3.cases.solids import (C0_CU, C_L, C_S, CU_EOS, G_CU, RHO_CU, WATER, box,
+                                   ke_minimum, flyer_plate, impedance_match, material,
+                                   plate_into_water,
                                    spall_plate, spall_pullback, spall_strengths,
                                    standing_wave)
 
@@ -487,23 +488,6 @@ def test_tensile_instability(run, tmp_path):
     assert grow_off > 100.0
     assert grow_on < 3.0
     assert math.sqrt(good[-1]["c_msd[4]"]) < 0.01 * 1e-4
-
-
-def impedance_match(V, y, water):
-    """interface speed and water pressure of copper (Hugoniot + 2Y/3) at V onto water"""
-    rw, cw, sw = water
-
-    def mismatch(u):
-        return rw * (cw + sw * u) * u - (RHO_CU * (C0_CU + 1.489 * (V - u)) * (V - u) + 2 * y / 3)
-    lo, hi = 0.0, V
-    for _ in range(100):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if mismatch(mid) < 0 else (lo, mid)
-    u = 0.5 * (lo + hi)
-    return u, rw * (cw + sw * u) * u
-
-
-WATER = (1000.0, 1650.0, 1.92)
 
 
 def test_solid_into_fluid(run):

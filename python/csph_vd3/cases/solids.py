@@ -174,7 +174,25 @@ run ${{n}}
 """)
 
 
-def plate_into_water(V, strength, water=(1000.0, 1650.0, 1.92), dx=2.5e-5, window=(0.0043, 0.0050),
+# the water of the copper-onto-water deck: rho0, c0 and s of its linear Us-up Hugoniot (Gamma0 0.1)
+WATER = (1000.0, 1650.0, 1.92)
+
+
+def impedance_match(V, y, water=WATER):
+    """interface speed and water pressure of copper (Hugoniot + 2Y/3) at V onto water"""
+    rw, cw, sw = water
+
+    def mismatch(u):
+        return rw * (cw + sw * u) * u - (RHO_CU * (C0_CU + 1.489 * (V - u)) * (V - u) + 2 * y / 3)
+    lo, hi = 0.0, V
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if mismatch(mid) < 0 else (lo, mid)
+    u = 0.5 * (lo + hi)
+    return u, rw * (cw + sw * u) * u
+
+
+def plate_into_water(V, strength, water=WATER, dx=2.5e-5, window=(0.0043, 0.0050),
                      t_end=0.4e-6):
     """a 4 mm copper plate (strength model `strength`, "" for none) at V onto 6 mm of water
     (Mie-Grueneisen, no strength), 10-row strip with free ends; prints v_pwater, the mean
