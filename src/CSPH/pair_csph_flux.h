@@ -379,6 +379,19 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
               ndci += rate[0];
               gdc = rate[1];
             }
+          } else {
+            // a pair of two materials: the V_j / V_i particles of i's material that j stands
+            // for in n_i (the range scan) approach i as the contact does, at 2 (u_i - u*) (the
+            // mirror of i about the contact), and likewise for j. Without it the particle's
+            // density saw only its own material and not the other one pressing on it: a water
+            // row under copper kept ~1000 kg/m^3 against 1360 behind it, its pressure low, and
+            // the copper ran into the water (the water 14 % below the impedance match); with the
+            // particles' own velocities instead of u* (their positions) the heavy side
+            // overran the light one as well (csph_method.rst, "Material interface")
+            // (each side's ratio by its own division: with newton off the pair is computed
+            // again on the ghost's rank, sides swapped, and must give the same numbers)
+            ndi += 2.0 * G * (ui - us) * (qj[PVOL] / qi[PVOL]);
+            gdu = 2.0 * G * (us - uj) * (qi[PVOL] / qj[PVOL]);
           }
         } else {
           // density riemann: the neighbour's volume and the contact velocity
