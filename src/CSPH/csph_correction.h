@@ -57,8 +57,8 @@ namespace CSPH {
 
   // The density rate where the lattice is stretched. A particle that has expanded beyond its
   // spacing at rest (h adaptive: h above the pair_coeff h, its value at rest) sits on a
-  // lattice stretched along the expansion:
-  // in a planar rarefaction the rows are up to 2.35 spacings apart along the tube (Sod) and
+  // lattice stretched along the expansion: in a planar rarefaction the rows are up to 2.35
+  // spacings apart along the tube (Sod) and
   // unchanged across, so its kernel sum samples the rows along the stretch coarsely and the
   // number-density rate carries the sampling error of that sum: the released gas of Sod
   // settled 2.5 % dense at every resolution. While such a particle expands further the
@@ -69,8 +69,8 @@ namespace CSPH {
   // particle expands (the hot centre of a Sedov blast; with the rate there too its front fell
   // further behind, -0.96 % instead of -0.85 % at 30 per unit). Compression keeps the
   // number-density rate: a shock must follow the positions (and a compressed particle has h
-  // at or below its value at rest, x <= 1); so does the slight expansion of a particle released to about
-  // its rest density (x < EXPANDED_FROM: shocked tin at a free surface or against air).
+  // at or below its value at rest, x <= 1); so does the slight expansion of a particle
+  // released to about its rest density (x < EXPANDED_FROM: shocked tin at a free surface).
   constexpr double EXPANDED_FROM = 1.05;
   constexpr double EXPANDED_FULL = 1.2;
 

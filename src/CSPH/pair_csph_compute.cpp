@@ -415,6 +415,8 @@ void PairCSPH::compute(int eflag, int vflag)
       }
       double n = rates[i][RATE_N] + self;
       if (cross_material) n += ncross[i];
+      // a particle with neighbours of another material (csph_method.rst, "Material interface")
+      const bool interface = cross_material && ncross[i] > 0.0;
       if (kgc) {
         // correction kernel: the linear-exact rate where the flow is smooth (csph_correction.h)
         const double hi = eta > 0.0 ? hatom[i] : h[type[i]][type[i]];
@@ -424,10 +426,11 @@ void PairCSPH::compute(int eflag, int vflag)
         // bound) expanding further: the linear-exact rate (csph_correction.h); not at a
         // material interface, whose rate takes the other material at the contact velocity
         // while the linear-exact one sums the own material only
-        if (eta > 0.0 && hatom[i] < hmax * h[type[i]][type[i]] &&
-            !(cross_material && ncross[i] > 0.0))
-          rate = expanded_density_rate(rate, rate_n, rates[i][RATE_DC],
-                                       hatom[i] / h[type[i]][type[i]]);
+        if (eta > 0.0 && !interface) {
+          const double hrest = h[type[i]][type[i]];
+          if (hatom[i] < hmax * hrest)
+            rate = expanded_density_rate(rate, rate_n, rates[i][RATE_DC], hatom[i] / hrest);
+        }
         drho[i] = pk[i][PRHO] * rate;
         // where the linear-exact rate is blended in (smooth flow, a stretched lattice), rho
         // follows the rate
@@ -441,8 +444,7 @@ void PairCSPH::compute(int eflag, int vflag)
       const bool solid = qsolid && qsolid[NQS * i + QS_ZS] > 0.0;
       // a particle with neighbours of another material takes the rate too: the volume its
       // pairs of two materials give it moves with their contact velocities, not with the
-      // other material's particles (csph_method.rst, "Material interface")
-      const bool interface = cross_material && ncross[i] > 0.0;
+      // other material's particles
       ratio[i] = smooth || solid || interface ? 0.0 : n / (n - dnk[i]);
     } else {
       drho[i] = rates[i][RATE_D];

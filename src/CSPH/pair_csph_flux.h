@@ -210,12 +210,13 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
       // lags behind the positions: the left blast wave's shell at 5.3 instead of 6, worse with
       // resolution), stays positive in a strong expansion (the additive m_i G (u_i - u_j) took
       // a Sedov centre below zero), a contact between types of one material on one lattice
-      // (Sod: masses 1 : 0.125) keeps each side's density, and a free surface or a material
-      // interface keeps its initial density: the ratio is the one-sided estimate of the own
-      // material there, complete by itself (a pair of two materials adds nothing: the former
-      // volume term of such pairs, added on top, counted the divergence twice, the air next to
-      // shocked tin at 9.2 instead of 6.5 kg/m^3). density riemann: for every pair the
-      // neighbour's volume and u*, 2 G rho_i V_j (u_i - u*).
+      // (Sod: masses 1 : 0.125) keeps each side's density, and a free surface keeps its
+      // initial density: the ratio is the one-sided estimate of the own material there. A pair
+      // of two materials enters n_i and its rate inside the normalisation, at the contact
+      // velocity (below; the former volume term of such pairs, added on top of the normalised
+      // own-material part, counted the divergence twice, the air next to shocked tin at 9.2
+      // instead of 6.5 kg/m^3). density riemann: for every pair the neighbour's volume and u*,
+      // 2 G rho_i V_j (u_i - u*).
       const bool one_mat = NDENS && mat[jtype] == mati;
       double ps, us;
       if constexpr (SOLVER == CSPH::ACOUSTIC && RECON == FIRST) {
@@ -338,7 +339,8 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
       double rate_j = 0.0, gdu = 0.0, gdc = 0.0;
       if constexpr (RATE) {
         if constexpr (NDENS) {
-          // continuity: pairs of one material only (a pair of two materials adds nothing)
+          // continuity: a pair of one material at the particles' velocities, one of two
+          // materials at the contact velocity (the else branch)
           if (one_mat) {
             gdu = G * (ui - uj);    // dn_i/dt and dn_j/dt of the pair (the same sign)
             if (SOLID && ps < 0.0 && si[QS_ZS] * sj[QS_ZS] > 0.0 && si[QS_YLD] + sj[QS_YLD] > 0.0) {

@@ -195,10 +195,10 @@ inline int PairCSPH::gather(int ii, int i, int *oj, double *og)
   for (int k = 0; k < n; k++) {
     const int j = bj[k];
     if constexpr (NDENS) {
-      // own-material number density: the relative rate of a particle at a material interface
-      // is the one-sided estimate of its own material (the other material's particles take no
-      // part in its density rate: added on top of the normalised own-material part they
-      // counted the divergence twice, the air next to tin at 9.2 instead of 6.5 kg/m^3)
+      // own-material number density, and (the else branch) the other material's neighbours as
+      // the particles of i's material that would fill their volume, both inside the
+      // normalisation of n_i (added on top of it, a volume term of the other material counted
+      // the divergence twice: the air next to tin at 9.2 instead of 6.5 kg/m^3)
       if (mat[type[j]] == mati) {
         const double w = bw[k];
         ni += w;
