@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from csph_vd3.exact import dusty_gas as dg
+from csph_vd3.cases.measure import read_dump
 from csph_vd3.runner import parse_thermo, read_ave_chunk
 
 HERE = Path.cwd()
@@ -37,10 +38,10 @@ def setup(text):
                   text, re.M)
     mat = dict(zip(("rho_g", "p_g", "gamma", "rho_p", "up", "d"), (float(v) for v in m.groups())))
     m = re.search(r"^SUSP case 1 particles \d+ res \S+ dx (\S+) m .*? phi (\S+) eta \S+ cell (\S+) m "
-                  r"front (\S+) m", text, re.M)
+                  r"front (\S+) m .*? width (\S+) m", text, re.M)
     if m:
         mat.update(dx=float(m.group(1)), phi=float(m.group(2)), cell=float(m.group(3)),
-                   x0=float(m.group(4)))
+                   x0=float(m.group(4)), width=float(m.group(5)))
     else:
         m = re.search(r"^SUSP case 0 particles \d+ res \S+ dx (\S+) m .*? cell (\S+) m front (\S+) m",
                       text, re.M)
@@ -92,6 +93,58 @@ def coarse(f, x_lo, width, n):
                 out[k, 1] = (f["ns"][sel] * f["us"][sel]).sum() / ns
         out[k, 3] = x_lo + (k + 0.5) * width
     return out
+
+
+def disks(x, y, width, dx):
+    """labels of the disks of the initial water sites: connected within 1.5 dx (periodic in y)"""
+    lab = -np.ones(len(x), int)
+    n = 0
+    for k in range(len(x)):
+        if lab[k] >= 0:
+            continue
+        lab[k], stack = n, [k]
+        while stack:
+            q = stack.pop()
+            near = np.hypot(x - x[q], (y - y[q] + 0.5 * width) % width - 0.5 * width) < 1.5 * dx
+            for r in np.nonzero(near & (lab < 0))[0]:
+                lab[r] = n
+                stack.append(r)
+        n += 1
+    return lab, n
+
+
+def end_state(mat, p_front):
+    """From dump.susp.1.initial and .final (-var dump 1): per band of one diameter behind the
+    front, the particles' volume sum(m/rho) over the band's area (1 where they fill the space
+    they are in); per disk, the radius of gyration of its SPH particles over the initial one.
+    None without the dumps."""
+    fi, ff = HERE / "dump.susp.1.initial", HERE / "dump.susp.1.final"
+    if not (fi.exists() and ff.exists()):
+        return None
+    a, b = read_dump(fi), read_dump(ff)
+    oa, ob = np.argsort(a["id"]), np.argsort(b["id"])
+    a, b = ({k: v[o] for k, v in s.items() if k != "_step"} for s, o in ((a, oa), (b, ob)))
+    d, dx, width = mat["d"], mat["dx"], mat["width"]
+    water = a["type"] == 2
+    gas = b["type"] == 1
+    xf = b["x"][gas & (b["c_state[2]"] > p_front)].max()
+    mass = np.where(b["type"] == 1, mat["rho_g"], mat["rho_p"]) * dx * dx
+    fill = []
+    for k in range(int((xf - b["x"][b["type"] == 2].min()) / d)):
+        sel = (b["x"] >= xf - (k + 1) * d) & (b["x"] < xf - k * d)
+        fill.append((mass[sel] / b["c_state[1]"][sel]).sum() / (d * width))
+    lab, n = disks(a["x"][water], a["y"][water], width, dx)
+
+    def gyration(x, y):
+        y = y[0] + (y - y[0] + 0.5 * width) % width - 0.5 * width
+        return np.sqrt(((x - x.mean()) ** 2 + (y - y.mean()) ** 2).mean())
+
+    xw, yw = b["x"][water], b["y"][water]
+    x0, y0 = a["x"][water], a["y"][water]
+    shape = np.array([((xf - xw[lab == k].mean()) / d,
+                       gyration(xw[lab == k], yw[lab == k]) / gyration(x0[lab == k], y0[lab == k]))
+                      for k in range(n)])
+    return np.array(fill), shape
 
 
 def fit_speed(t, x):
@@ -229,6 +282,14 @@ def main():
     print(f"SUSP frozen front pressure {pfr / 1e6:.3f} MPa reference {zone['frozen']['p'] / 1e6:.3f} "
           f"(gas shock at the front speed, Mach {zone['frozen']['mach']:.3f}) difference "
           f"{100 * (pfr / zone['frozen']['p'] - 1):.2f} % (gas 0.5-1.5 d behind the front)")
+    # the same gas against the steady zone that fits u_g - u_p (C_d fitted, the same front
+    # speed): 0.5-1.5 d behind the front is inside a zone that short, above the frozen jump
+    zfit = dg.relaxation_zone(mix, um, d, cd_fit)
+    xs = np.linspace(0.5 * d, 1.5 * d, 201)
+    pz = np.interp(xs, zfit["x"], zfit["p"], right=zfit["p"][-1]).mean()
+    print(f"SUSP front pressure in the fitted zone {pfr / 1e6:.3f} MPa reference {pz / 1e6:.3f} "
+          f"(steady zone of C_d {cd_fit:.2f} at the front speed, its gas 0.5-1.5 d behind the "
+          f"front) difference {100 * (pfr / pz - 1):.2f} %")
     sel = (f["X"] > face[k_an]) & (f["X"] < face[k_an] + 2.0 * d) & (f["ng"] > 0)
     pback = (f["ng"][sel] * f["pg"][sel]).sum() / max(f["ng"][sel].sum(), 1.0)
     uback = (f["ng"][sel] * f["ug"][sel]).sum() / max(f["ng"][sel].sum(), 1.0)
@@ -236,6 +297,17 @@ def main():
           f"contact of the equilibrium estimate; steady zone of the front speed ends at "
           f"{zone['equilibrium']['p'] / 1e6:.3f}) difference {100 * (pback / p3 - 1):.2f} % (gas in the "
           f"first 2 d of the suspension; its velocity {uback:.1f} m/s, u3 {u3:.1f})")
+    state = end_state(mat, mix.p + 0.25 * (inc["p"] - mix.p))
+    if state is not None:
+        fill, shape = state
+        print(f"SUSP volume filling {fill.mean():.3f} reference 1 (sum of m/rho of the particles "
+              f"over the area, bands of 1 d from the front to the face at the end; "
+              f"{fill.min():.3f}-{fill.max():.3f})")
+        zones = [(lo, lo + 5.0) for lo in (0.0, 5.0, 10.0)]
+        rg = [np.median(shape[(shape[:, 0] >= lo) & (shape[:, 0] < hi), 1]) for lo, hi in zones]
+        print(f"SUSP disk radius of gyration " + " ".join(f"{v:.2f}" for v in rg) + " (its SPH "
+              f"particles', over the initial one, the median of the disks 0-5, 5-10, 10-15 d "
+              f"behind the front at the end; 1: the disk kept its shape)")
     if "gas" in res:
         xs0 = res["gas"]
         xg = np.interp(r1.t[k_an], runs[0].t, xs0)
