@@ -297,6 +297,12 @@ def main():
           f"contact of the equilibrium estimate; steady zone of the front speed ends at "
           f"{zone['equilibrium']['p'] / 1e6:.3f}) difference {100 * (pback / p3 - 1):.2f} % (gas in the "
           f"first 2 d of the suspension; its velocity {uback:.1f} m/s, u3 {u3:.1f})")
+    # the front against the equilibrium shock of the pressure the run has behind its zone (what
+    # drives it in this run) rather than of the estimate's p3
+    ub = dg.shock(mix, pback)["U"]
+    print(f"SUSP front speed against the zone's pressure {um:.1f} m/s reference {ub:.1f} (the "
+          f"equilibrium shock of {pback / 1e6:.2f} MPa, the pressure behind the zone, into the "
+          f"suspension) difference {100 * (um / ub - 1):.2f} %")
     state = end_state(mat, mix.p + 0.25 * (inc["p"] - mix.p))
     if state is not None:
         fill, shape = state
