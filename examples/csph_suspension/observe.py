@@ -310,7 +310,8 @@ def main():
               f"over the area, bands of 1 d from the front to the face at the end; "
               f"{fill.min():.3f}-{fill.max():.3f})")
         zones = [(lo, lo + 5.0) for lo in (0.0, 5.0, 10.0)]
-        rg = [np.median(shape[(shape[:, 0] >= lo) & (shape[:, 0] < hi), 1]) for lo, hi in zones]
+        rg = [shape[(shape[:, 0] >= lo) & (shape[:, 0] < hi), 1] for lo, hi in zones]
+        rg = [np.median(v) if len(v) else np.nan for v in rg]     # nan: no disk that far back
         print(f"SUSP disk radius of gyration " + " ".join(f"{v:.2f}" for v in rg) + " (its SPH "
               f"particles', over the initial one, the median of the disks 0-5, 5-10, 10-15 d "
               f"behind the front at the end; 1: the disk kept its shape)")

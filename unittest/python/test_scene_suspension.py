@@ -4,10 +4,10 @@ after arrival; 3 600 particles, both cases, ~10 s): two materials (ideal gas, Ta
 on one lattice, the piston shock in the gas-only run on its exact speed, a reflected shock from
 the suspension above the incident pressure and below the equilibrium dusty-gas estimate, a
 transmitted front between the equilibrium and the frozen speeds with the gas behind it
-compressed above the incident pressure."""
+compressed above the incident pressure, and gas and water filling the space they are in."""
 from csph_vd3 import scenes
 
-QUICK = {"res": 2, "L1": 16, "Ls": 32, "tafter": 1.5e-7, "nprof": 20, "dump": 0}
+QUICK = {"res": 2, "L1": 16, "Ls": 32, "tafter": 1.5e-7, "nprof": 20, "dump": 1}
 
 
 def test_suspension_scene():
@@ -33,3 +33,9 @@ def test_suspension_scene():
     p_back, p3_again = r["pressure behind the zone"]
     assert p3_again == p3
     assert p_back > 1.1 * 41.36                    # the drag of the particles compresses the gas
+    # gas and water fill the space they are in, at the disks too: the particles' sum of m/rho
+    # over the area of the bands behind the front (1.013 here; 1.047 when a gas particle next to
+    # a disk summed its own material only and took too much volume: README, "What the change of
+    # the closure did")
+    fill, one = r["volume filling"]
+    assert one == 1.0 and abs(fill - 1.0) < 0.03
