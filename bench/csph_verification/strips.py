@@ -30,7 +30,9 @@ METHODS = ["csph", "lammps-sph"]
 # default without the kernel correction of pair_style csph)
 VARIANTS = {"csph-none": ("csph", "correction none"), "csph-kernel": ("csph", "correction kernel"),
             "csph-uniaxial": ("csph", "h adaptive 1.6 expansion uniaxial"),
-            "csph-none-uniaxial": ("csph", "correction none h adaptive 1.6 expansion uniaxial")}
+            "csph-none-uniaxial": ("csph", "correction none h adaptive 1.6 expansion uniaxial"),
+            "csph-uniaxial-hmax4": ("csph", "h adaptive 1.6 hmax 4 expansion uniaxial"),
+            "csph-c4": ("csph", "kernel wendland/c4"), "csph-cubic": ("csph", "kernel cubic")}
 
 
 def order(rows, key):
@@ -54,6 +56,8 @@ def main():
     ap.add_argument("--reuse", metavar="JSON",
                     help="a table's earlier .json: its rows of the --reuse-methods are taken "
                          "from it instead of being run (a method whose code did not change)")
+    ap.add_argument("--figure", default=str(HERE.parent / "out"),
+                    help="folder of the figure strips*.png (ignored by git); '' for none")
     ap.add_argument("--reuse-methods", nargs="+", default=["lammps-sph"],
                     help="METHOD (all its cases) or METHOD:CASE (default lammps-sph)")
     args = ap.parse_args()
@@ -123,6 +127,8 @@ def main():
                 lines.append(f"| {meth} | order (two finest) | | | | {ov:.2f} | {op:.2f} | | |")
         lines.append("")
     (out / f"strips{suffix}.md").write_text("\n".join(lines) + "\n")
+    if not args.figure:
+        return
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -140,8 +146,8 @@ def main():
             ax.set_ylabel("L1(rho), volume-weighted")
             ax.legend(fontsize=8)
         fig.tight_layout()
-        figdir = HERE.parent / "out"
-        figdir.mkdir(exist_ok=True)
+        figdir = Path(args.figure)
+        figdir.mkdir(parents=True, exist_ok=True)
         fig.savefig(figdir / f"strips{suffix}.png", dpi=90)
     except ImportError:
         pass

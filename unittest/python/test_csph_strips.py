@@ -147,10 +147,31 @@ def test_strips_table_reuses_the_rows_of_an_earlier_run(tmp_path):
     (tmp_path / "old.json").write_text(json.dumps([old, dict(old, resolution=50)]))
     out = subprocess.run([sys.executable, str(repo / "bench/csph_verification/strips.py"),
                           "--cases", "sod", "--res", "25", "--methods", "lammps-sph",
-                          "--reuse", str(tmp_path / "old.json"), "--out", str(tmp_path)],
+                          "--reuse", str(tmp_path / "old.json"), "--out", str(tmp_path),
+                          "--figure", ""],
                          capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr[-2000:]
     rows = json.loads((tmp_path / "strips.json").read_text())
     assert rows == [old], rows
     md = (tmp_path / "strips.md").read_text()
     assert "0.03123" in md and "from old.json, an earlier run" in md, md
+
+
+def test_plateau_bias_lattice_model_gives_the_documented_kernel_sums():
+    """bench/csph_verification/plateau_bias.py: the kernel sums doc/csph_method.rst quotes
+    (Wendland C2, h = 1.6 spacings: 1.0042 on a square lattice at rest, 1.0018 compressed
+    2.4-fold along x, a 0.24 % low plateau) and that they converge to the integral with h."""
+    import importlib.util
+    from pathlib import Path
+    path = Path(__file__).resolve().parents[2] / "bench/csph_verification/plateau_bias.py"
+    spec = importlib.util.spec_from_file_location("plateau_bias", path)
+    pb = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(pb)
+    rest = pb.lattice_error("wendland/c2", "sq", 1.0, 1.6)
+    shocked = pb.lattice_error("wendland/c2", "sq", 2.38, 1.6)
+    assert abs(rest - 0.00416) < 2e-5 and abs(shocked - 0.00178) < 2e-5, (rest, shocked)
+    assert abs((1 + shocked) / (1 + rest) - 1 + 0.00237) < 2e-5
+    # more spacings in h: the sums approach 1 on every lattice
+    for lat in ("sq", "hex", "sc", "fcc"):
+        assert abs(pb.lattice_error("wendland/c2", lat, 1.0, 2.5)) < abs(
+            pb.lattice_error("wendland/c2", lat, 1.0, 1.6)) < 0.005, lat
