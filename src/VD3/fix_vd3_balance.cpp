@@ -566,6 +566,18 @@ void FixVD3Balance::box_drift()
 static constexpr double WEIGHT_GAIN = 0.5;
 
 /* ----------------------------------------------------------------------
+   the trials balance the load a cell has now plus ANTICIPATE times its trend (the gain it kept
+   making over the last two moves, VD3::persistent_gain): the loads halfway to the next move
+   rather than at this one. A jet leaving a slab on 16 ranks (bench/vd3 sparse.py, 3 000 steps)
+   feeds the jet's cell ~10 atoms (7 %) per 100 steps: without it the imbalance before a
+   rebalance was 1.061 (with VD3::adapt_gain) and 1.073 before both; with it, 1.047 at the same
+   migration. The trend of the last gain alone (not filtered by the one before) did as well
+   in the jet but raised the 3-d sphere's migration by half (noise taken for flow)
+------------------------------------------------------------------------- */
+
+static constexpr double ANTICIPATE = 0.5;
+
+/* ----------------------------------------------------------------------
    the centroidal move: up to nmax steps (VD3::centroidal_step) on trial cells, atoms staying
    where they are. Local: every rank follows the trial generators of its neighbourhood (its
    cell's face neighbours and theirs, CommVD3::neighbourhood()), finds the trial owner of each
@@ -609,7 +621,8 @@ double FixVD3Balance::centroidal(double *myfrac, double &myweight, int nmax, int
     nw.push_back(c->held_weight(q));
   }
 
-  double best = -1.0, measured = 1.0, bestmine[4] = {0.0, 0.0, 0.0, 0.0};
+  double best = -1.0, measured = 1.0, bestmine[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  double trend = 0.0;    // the load my cell keeps gaining per move (see ANTICIPATE)
   const double tol = 0.05 * neighbor->cutneighmax;
   std::vector<int> guess(nlocal, me);    // trial owner (rank) of every atom, from its last
   std::vector<int> dest, src;
@@ -617,6 +630,8 @@ double FixVD3Balance::centroidal(double *myfrac, double &myweight, int nmax, int
   std::vector<std::vector<double>> msg, got;
   bool followers_known = false;
   followed = 0.0;
+  double mygain = 1.0;    // my cell's factor on the weight change (VD3::adapt_gain)
+  int lastside = 0;       // the side of the mean load my cell was on at its last change
   for (int it = 0;; it++) {
     const int n = nb.size(), self = tr.slot(me);
     double *gme = ng.data() + 3 * self;
@@ -661,25 +676,41 @@ double FixVD3Balance::centroidal(double *myfrac, double &myweight, int nmax, int
     double shift2 = 0.0;
     if (s[1] > 0.0)
       for (int k = 0; k < 3; k++) shift2 += (s[2 + k] / s[1]) * (s[2 + k] / s[1]);
-    double sums4[4] = {s[0], std::max(spread, 0.0), spread >= 0.0 ? 1.0 : 0.0,
-                       s[0] <= 0.0 ? 1.0 : 0.0}, tot[4];
-    double max2[2] = {s[0], shift2}, top[2];
-    MPI_Allreduce(sums4, tot, 4, MPI_DOUBLE, MPI_SUM, world);
-    MPI_Allreduce(max2, top, 2, MPI_DOUBLE, MPI_MAX, world);
+    // the trend of my cell's load: what it gained since the last move (the present cells
+    // against the trial kept then, on the same atoms), where the move before saw a gain of
+    // the same sign (VD3::persistent_gain); the setup moves have none
+    if (it == 0 && !converge && kept_load >= 0.0) {
+      const double gained = s[0] - kept_load;
+      trend = VD3::persistent_gain(gained, last_gained);
+      last_gained = gained;
+    }
+    double sums4[5] = {s[0], std::max(spread, 0.0), spread >= 0.0 ? 1.0 : 0.0,
+                       s[0] <= 0.0 ? 1.0 : 0.0, trend}, tot[5];
+    MPI_Allreduce(sums4, tot, 5, MPI_DOUBLE, MPI_SUM, world);
+    // the trials balance the loads the cells will have halfway to the next move (the trend's
+    // mean over all cells taken off: the total stays)
+    const double ahead = std::max(0.0, s[0] + ANTICIPATE * (trend - tot[4] / nprocs));
+    double max3[3] = {ahead, shift2, s[0]}, top[3];
+    MPI_Allreduce(max3, top, 3, MPI_DOUBLE, MPI_MAX, world);
     const double lsum = tot[0];
     const double imb = lsum > 0.0 ? top[0] * nprocs / lsum : 1.0;
     const int nempty = static_cast<int>(tot[3]);
-    if (it == 0) measured = imb;
+    if (it == 0) measured = lsum > 0.0 ? top[2] * nprocs / lsum : 1.0;
     const bool within = imb <= thresh && nempty == 0 && (!converge || top[1] <= tol * tol);
-    if (within && (it > 0 || converge)) break;
+    if (within && (it > 0 || converge)) {
+      kept_load = s[0];
+      break;
+    }
     if (best < 0.0 || imb < best) {
       best = imb;
       std::copy(gme, gme + 3, bestmine);
       bestmine[3] = nw[self];
+      bestmine[4] = s[0];
     }
     if (it == nmax) {
       std::copy(bestmine, bestmine + 3, gme);
       nw[self] = bestmine[3];
+      kept_load = bestmine[4];
       break;
     }
     if (lsum <= 0.0) continue;    // nothing to balance: the step leaves everything
@@ -712,8 +743,17 @@ double FixVD3Balance::centroidal(double *myfrac, double &myweight, int nmax, int
         splits.push_back({ie, ih, {ge[0], ge[1], ge[2]}, d[9]});
       }
     }
-    if (!fixed)
-      nw[self] += VD3::weight_change(s, myspread, lsum / nprocs, nact, WEIGHT_GAIN);
+    if (!fixed) {
+      const double target = lsum / nprocs;
+      const int side = ahead > target ? 1 : (ahead < target ? -1 : 0);
+      mygain = VD3::adapt_gain(mygain, side, lastside);
+      lastside = side;
+      double sa[VD3::NSUM];
+      std::copy(s, s + VD3::NSUM, sa);
+      sa[0] = ahead;
+      nw[self] += VD3::weight_change(sa, myspread, target, nact, WEIGHT_GAIN * mygain);
+    } else
+      mygain = 1.0, lastside = 0;    // a split cell starts afresh
     wrap_one(nullptr, gme);
 
     // my new generator to those that follow it; theirs from those I follow

@@ -46,6 +46,9 @@ class FixVD3Balance : public Fix {
   int ngrid;        // bins across a mean cell for the trial loads (0: from the atoms)
   int grid_last;    // the last move balanced: reduce the grid with the gather
   double local_load_last;
+  // centroidal move: my cell's load on the trial the last move kept (-1: none yet) and what it
+  // gained from that move to the next (the trend of the loads, see ANTICIPATE)
+  double kept_load = -1.0, last_gained = 0.0;
   double sigma, flow, thresh, compact, cap, gain;
   double pull;    // centroidal move: fraction of the way to the centroid at a run's move
   bool thresh_given = false;    // thresh was given (the default depends on the move)

@@ -59,6 +59,19 @@ double VD3::weight_change(const double *s, double spread, double target, int nac
   return coef * spread * rel;
 }
 
+double VD3::adapt_gain(double factor, int side, int lastside)
+{
+  if (side != 0 && side == lastside) return std::min(2.0 * factor, GAIN_MAX);
+  if (side != 0 && side == -lastside) return std::max(1.0, 0.5 * factor);
+  return factor;
+}
+
+double VD3::persistent_gain(double now, double before)
+{
+  if (now * before <= 0.0) return 0.0;
+  return now > 0.0 ? std::min(now, before) : std::max(now, before);
+}
+
 void VD3::split_donor(const Box &b, const int *axis, const double *c, double off,
                       const double *gdonor, const double *gempty, double *ge, double *gd)
 {

@@ -85,6 +85,17 @@ namespace VD3 {
   double cell_spread(const double *sums);
   // weight change of a cell of sums s and spread toward the target load, nact moving axes
   double weight_change(const double *s, double spread, double target, int nact, double gain);
+  // The factor on a cell's weight change over the steps of one move: doubled while the cell
+  // stays on the same side of the mean load (side, lastside: +1 above, -1 below, 0 at it or
+  // unknown), halved when it crosses, within [1, GAIN_MAX]. The change of weight_change is
+  // that of a round cell among neighbours at twice its radius; a cell whose faces lie farther
+  // from its generator (a jet's cell above a slab, its neighbours' generators in the slab) or
+  // a load that must cross several cells (a long strip heavier at one end) needs many times it.
+  constexpr double GAIN_MAX = 32.0;
+  double adapt_gain(double factor, int side, int lastside);
+  // the load a cell kept gaining: of its gains since the last move (now) and over the move
+  // before (before), the smaller in size if both have the same sign, else 0 (noise, not flow)
+  double persistent_gain(double now, double before);
   // a cell without load takes half of a donor: c the donor's centroid, off the distance of
   // the halves' centroids from it, gdonor its generator and gempty the empty cell's (after
   // the step toward the centroids); the new generators go to ge and gd
