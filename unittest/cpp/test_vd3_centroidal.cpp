@@ -137,3 +137,35 @@ TEST(CentroidalLocal, PiecesMakeTheStepOfAll) { compare(40, 3, 3); }
 TEST(CentroidalLocal, NoEmptyCells) { compare(40, 0, 0); }
 
 TEST(CentroidalLocal, MoreEmptyCellsThanARecordHolds) { compare(200, 80, KSPLIT); }
+
+// The factor on a cell's weight change over the steps of a move: doubles while the cell stays
+// on one side of the mean load, up to GAIN_MAX; halves (not below 1) when it crosses; stays
+// when the side is unknown or at the mean
+TEST(CentroidalGain, DoublesOnOneSideHalvesOnACrossing)
+{
+  double f = 1.0;
+  int last = 0;
+  std::vector<double> seen;
+  for (int side : {1, 1, 1, 1, 1, 1, 1, 1, -1, -1, 1, 0, 0}) {
+    f = adapt_gain(f, side, last);
+    last = side;
+    seen.push_back(f);
+  }
+  const std::vector<double> want = {1, 2, 4, 8, 16, 32, 32, 32, 16, 32, 16, 16, 16};
+  EXPECT_EQ(seen, want);
+  EXPECT_EQ(adapt_gain(1.0, -1, 1), 1.0);
+  EXPECT_EQ(adapt_gain(3.0, -1, -1), 6.0);
+}
+
+// The trend of a cell's load: the smaller of two gains of the same sign, none across a change
+// of sign or without a gain
+TEST(CentroidalGain, PersistentGainOfTwoMoves)
+{
+  EXPECT_EQ(persistent_gain(10.0, 4.0), 4.0);
+  EXPECT_EQ(persistent_gain(3.0, 8.0), 3.0);
+  EXPECT_EQ(persistent_gain(-6.0, -2.0), -2.0);
+  EXPECT_EQ(persistent_gain(-1.0, -5.0), -1.0);
+  EXPECT_EQ(persistent_gain(5.0, -5.0), 0.0);
+  EXPECT_EQ(persistent_gain(0.0, 7.0), 0.0);
+  EXPECT_EQ(persistent_gain(7.0, 0.0), 0.0);
+}

@@ -62,6 +62,25 @@ def test_sparse_defaults_balance_with_little_migration(run, tmp_path, scene, ste
         assert moved.mean() <= 24, moved
 
 
+@pytest.mark.long
+def test_jet_on_16_ranks_balanced_before_every_rebalance(run, tmp_path):
+    # the jet on 16 ranks: the jet's cell above the slab gains ~10 of its ~131 atoms per 100
+    # steps, and over the run its faces with the slab lie far from its generator, so that the
+    # round-cell weight change moves them by a tenth of the spacing per step. With the factor
+    # on the weight change (VD3::adapt_gain) and the trials balancing the loads halfway to the
+    # next move, the mean imbalance before a rebalance is 1.047 over 3 000 steps (1.073 with
+    # neither; rcb 1.048) and at most 1.097 after the first (1.135 there: no trend yet; 1.143
+    # late in the run with neither)
+    res = run(DECK, nprocs=16, variables={"scene": "jet", "method": "vd3", "nsteps": 3000})
+    assert res.ok, res.stdout[-2000:]
+    hist = owner_history(tmp_path / "owners.dump", 100, 16)
+    imb = np.array([h[0] for h in hist])
+    moved = np.array([h[1] for h in hist])
+    assert imb.mean() <= 1.05, imb
+    assert imb[1:].max() <= 1.12, imb
+    assert moved.mean() <= 35, moved
+
+
 # a 2-d periodic box of 48.0 x 41.6 with a hexagonal LJ crystal in the region `mat`
 HEX_2D = """units lj
 atom_style atomic
