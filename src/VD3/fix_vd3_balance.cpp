@@ -746,7 +746,11 @@ double FixVD3Balance::centroidal(double *myfrac, double &myweight, int nmax, int
     if (!fixed) {
       const double target = lsum / nprocs;
       const int side = ahead > target ? 1 : (ahead < target ? -1 : 0);
-      mygain = VD3::adapt_gain(mygain, side, lastside);
+      // not at the setup moves: there the generators go all the way to their centroids at
+      // every step, and from random generators (2-d LJ, 32 ranks) the factor grew the weights
+      // until cells passed beyond their neighbours (78 % of the atoms then found an owner
+      // beyond the ring of their old cell, test_vd3_local.py::test_many_ranks_equal_brick)
+      if (!converge) mygain = VD3::adapt_gain(mygain, side, lastside);
       lastside = side;
       double sa[VD3::NSUM];
       std::copy(s, s + VD3::NSUM, sa);

@@ -57,8 +57,9 @@ def test_sparse_defaults_balance_with_little_migration(run, tmp_path, scene, ste
     # line moved 86 % at every rebalance of the disk)
     assert moved.max() <= 0.05 * natoms, moved
     if scene == "jet":
-        # the pull of the run's moves sweeps the slab's crystal through faces: 16.6 atoms per
-        # rebalance over these 1 500 steps with the default pull 0.1, 32.3 with pull 0.3
+        # the pull of the run's moves sweeps the slab's crystal through faces: 16.3 atoms per
+        # rebalance over these 1 500 steps with the default pull 0.1 (16.6 before the weight
+        # steps' factor and the loads' trend), 32.3 with pull 0.3
         assert moved.mean() <= 24, moved
 
 
