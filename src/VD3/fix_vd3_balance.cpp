@@ -570,9 +570,10 @@ static constexpr double WEIGHT_GAIN = 0.5;
    making over the last two moves, VD3::persistent_gain): the loads halfway to the next move
    rather than at this one. A jet leaving a slab on 16 ranks (bench/vd3 sparse.py, 3 000 steps)
    feeds the jet's cell ~10 atoms (7 %) per 100 steps: without it the imbalance before a
-   rebalance was 1.061 (with VD3::adapt_gain) and 1.073 before both; with it, 1.047 at the same
-   migration. The trend of the last gain alone (not filtered by the one before) did as well
-   in the jet but raised the 3-d sphere's migration by half (noise taken for flow)
+   rebalance was 1.061 (with VD3::adapt_gain) and 1.073 before both; with both, 1.045 (32 atoms
+   moved per rebalance against 28.5). The trend of the last gain alone (not filtered by the one
+   before) did as well in the jet but raised the 3-d sphere's migration by half on 16 ranks
+   (noise taken for flow)
 ------------------------------------------------------------------------- */
 
 static constexpr double ANTICIPATE = 0.5;
