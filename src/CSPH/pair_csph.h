@@ -175,6 +175,14 @@ class PairCSPH : public Pair {
   std::vector<char> type_uniform;    // per type: one cut-off and h for all its pairs
   double *nbd;
   template <int KERNEL, int FLAGS, int OUT> int gather(int ii, int i, int *oj, double *og);
+  // the order-2 fluid loops: the arithmetic of a particle's stored pairs that enters no sum,
+  // two pairs at a time (pair_csph_contact.h), into cpair: per pair u_i and u_j along e, u*,
+  // the force 2 G V_i V_j P*, its x y z components (along e, or (B_i + B_j)/2 e), its power,
+  // and the linear-exact rates of both sides; the pair loop that follows does the sums
+  enum { CP_UI = 0, CP_UJ, CP_US, CP_FP, CP_FX, CP_FY, CP_FZ, CP_FPU, CP_CI, CP_CJ, CP_FIELDS };
+  std::vector<double> cpair;
+  template <class FLUX, int RECON, int SOLVER, bool D3, bool CRATE>
+  void contact_pairs(int i, int n, const int *jl, const double *pg, double *out);
   // h adaptive: the range list. The neighbour list reaches 2 hmax h (the largest h the rule
   // allows) while most pairs have h near the pair_coeff h, so it holds up to hmax^d times the
   // pairs that can be in range: the range scans take only the entries within

@@ -108,17 +108,18 @@ void PairCSPH::gradient_sums(int i, const int *jl, const double *pg, int n)
       } else {
         mm[2] = rx * gy;
       }
+      // and the number-weighted moment matrix N of the own material (the neighbours the
+      // density rate sums over): r G e e, no volumes, so that the rate follows the positions
+      // alone. M and N in the two lanes of a v2d, entry by entry (the sums' layout until
+      // finish_correction: M_a at GB + 2a, N_a at GB + 2a + 1), weights (V_j, 1) and (V_i, 1):
+      // 1 mm is mm. A pair of two materials adds 0 mm to N: a sum that starts at +0 never is
+      // -0, so adding a zero of either sign leaves its bits as they were
       double *mj = gf + NG * j + GB;
-      for (int a = 0; a < NB; a++) gi[GB + a] += volj * mm[a];
+      const double own = (!MAT || mat[type[j]] == mati) ? 1.0 : 0.0;
+      const v2d wi = {volj, own}, wj = {voli, own};
+      for (int a = 0; a < NB; a++) store2(gi + GB + 2 * a, load2(gi + GB + 2 * a) + wi * mm[a]);
       if (newton || j < nlocal)
-        for (int a = 0; a < NB; a++) mj[a] += voli * mm[a];
-      // the number-weighted moment matrix N of the own material (the neighbours the density
-      // rate sums over): r G e e, no volumes, so that the rate follows the positions alone
-      if (!MAT || mat[type[j]] == mati) {
-        for (int a = 0; a < NB; a++) gi[GB + NB + a] += mm[a];
-        if (newton || j < nlocal)
-          for (int a = 0; a < NB; a++) mj[NB + a] += mm[a];
-      }
+        for (int a = 0; a < NB; a++) store2(mj + 2 * a, load2(mj + 2 * a) + wj * mm[a]);
     }
     if constexpr (MAT)
       if (mat[type[j]] != mati) continue;
@@ -191,16 +192,23 @@ template <bool D3, bool RHO, bool MAT> void PairCSPH::finish_correction()
   for (int i = 0; i < atom->nlocal; i++) {
     double *g = grad + NG * i;
     double *bc = g + GB;
+    // the sums' interleaved M and N (gradient_sums) apart
+    constexpr int NB = nkgc_of(D3);
+    double ms[NB], ns[NB];
+    for (int a = 0; a < NB; a++) {
+      ms[a] = bc[2 * a];
+      ns[a] = bc[2 * a + 1];
+    }
     // M in, B out (the identity where the correction is blended off)
     double m[6], b[6];
-    sym_unpack(bc, ND, 1.0, m);
+    sym_unpack(ms, ND, 1.0, m);
     const double phi = kernel_correction(m, ND, b);
     sym_pack(b, ND, bc);
     // N in, C = N^-1 out (2-D: zz padded at the scale of xx, yy, so that the singularity test
     // is relative to them); a singular N (too few neighbours) gives C = 0, which compute()
     // recognises as a rate far from the number-density one and does not use
     double *nc = g + GN, nm[6], cm[6];
-    sym_unpack(nc, ND, 0.5 * (nc[0] + nc[1]), nm);
+    sym_unpack(ns, ND, 0.5 * (ns[0] + ns[1]), nm);
     if (!invert_sym(nm, cm))
       for (int a = 0; a < 6; a++) cm[a] = 0.0;
     sym_pack(cm, ND, nc);

@@ -76,15 +76,15 @@ template <int N> inline v2d slope_pair(const double *gi, const double *gj, const
   return s;
 }
 
-// slope limiters on both sides' half-distance changes s against d = (f_j - f_i)/2: minmod, the
+// slope limiters, lane by lane, on half-distance changes s against the jumps dd = (f_j - f_i)/2
+// (limit_pair: both sides of one pair, limit_lanes: one side of two pairs): minmod, the
 // one of smaller magnitude if both have one sign, else 0 (min and copysign, i.e. bit
 // operations: copysign(m, s) for m >= 0 is m with the sign bit of s); van Leer, the harmonic
 // mean 2sd/(s+d) when s, d have one sign, else 0. Branch-free: the signs are data, and a
 // mispredicted branch per pair costs more than the arithmetic
-template <int RECON> inline v2d limit_pair(v2d s, double d)
+template <int RECON> inline v2d limit_lanes(v2d s, v2d dd)
 {
   const v2i sign = {(long long) 0x8000000000000000ULL, (long long) 0x8000000000000000ULL};
-  const v2d dd = {d, d};
   const v2d as = (v2d) ((v2i) s & ~sign), ad = (v2d) ((v2i) dd & ~sign);
   if constexpr (RECON == PairCSPH::VANLEER) {
     const v2d tiny = {DBL_MIN, DBL_MIN};
@@ -94,6 +94,8 @@ template <int RECON> inline v2d limit_pair(v2d s, double d)
     return 0.5 * ((v2d) ((v2i) m | ((v2i) s & sign)) + (v2d) ((v2i) m | ((v2i) dd & sign)));
   }
 }
+// the same limiter of two sides against one jump d (the i and j sides of one pair)
+template <int RECON> inline v2d limit_pair(v2d s, double d) { return limit_lanes<RECON>(s, v2d{d, d}); }
 
 }    // namespace CSPH
 }    // namespace LAMMPS_NS
