@@ -294,6 +294,9 @@ class PairCSPH : public Pair {
   }
   GradientPass select_gradients() const;
   GradientSums fused_sums = nullptr;
+  // the order-2 signal speed (vsig) in the gradient sums (runs with strength) or in the fluid
+  // pair loop (from contact_pairs' u_i, u_j)
+  bool vsig_in_sums = true;
   template <int HVAR>
   inline bool pair_kernel(int i, int j, int itype, int jtype, double rsq, double &hi,
                           double &gn) const

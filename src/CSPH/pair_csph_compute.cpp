@@ -338,6 +338,7 @@ void PairCSPH::compute(int eflag, int vflag)
   // the solids collect with the kernel values)
   const GradientPass gpass = order == 2 ? select_gradients() : GradientPass{nullptr, nullptr, nullptr};
   const bool fuse = order == 2 && !hub->strength() && !hub->summation();
+  vsig_in_sums = hub->strength();
   if (fuse) {
     if (nall) memset(grad, 0, sizeof(double) * ngrad * nall);
     fused_sums = gpass.sums;

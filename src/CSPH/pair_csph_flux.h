@@ -58,11 +58,13 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
   constexpr int GB = kgc_of(D3, RRHO), GN = kgn_of(D3, RRHO);
   constexpr bool RATE = (FLAGS & F_SUMM) == 0;    // summation density: no density rate
   constexpr bool NDENS = RATE && (FLAGS & F_DRIEMANN) == 0;    // continuity: number density
-  // the signal speed of the time step (vsig): order 1 here, order 2 in gradients() (the same
-  // pairs and the same arithmetic; in this loop its maximum on j cost the order-2 step 60 %)
-  constexpr bool VSIG = RECON == FIRST;
   // fluids at order 2: the pairs' arithmetic two at a time (contact_pairs), the sums after
   constexpr bool PRE = RECON != FIRST && !SOLID;
+  // the signal speed of the time step (vsig): order 1 and the fluids at order 2 here, the
+  // solids at order 2 in gradients() (the same pairs and the same arithmetic; in the former
+  // single order-2 loop its maximum on j cost the step 60 %, in the sums after contact_pairs
+  // it costs no more than in gradients())
+  constexpr bool VSIG = RECON == FIRST || PRE;
   double *f0 = atom->f[0];
   double *r0 = rates[0];
   double *vs0 = vsig;
@@ -166,7 +168,10 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
           }
         }
         if (FLAGS & F_ENERGY) dei -= fpu;
+        const double app = std::fabs(ui - uj);
+        vsi = app > vsi ? app : vsi;
         if (newton || j < nlocal) {
+          vs0[j] = app > vs0[j] ? app : vs0[j];
           double *fj = f0 + 3 * j;
           fj[0] += fx;
           fj[1] += fy;

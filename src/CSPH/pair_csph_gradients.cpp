@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::CSPH;
@@ -72,91 +73,100 @@ void PairCSPH::gradient_sums(int i, const int *jl, const double *pg, int n)
   double gi[NG] = {0.0};
   const int mati = MAT ? mat[type[i]] : 0;
   double vsi = 0.0;
-  for (int k = 0; k < n; k++) {
-    const int j = jl[k];
-    // G e = grad_i W_ij, e = (x_j - x_i)/r
-    const double *g = pg + S * k;
-    const double gr = g[PG_G] * g[PG_RINV];
-    const double rx = x0[3 * j] - xi, ry = x0[3 * j + 1] - yi;
-    const double rz = D3 ? x0[3 * j + 2] - zi : 0.0;
-    const double gx = gr * rx, gy = gr * ry, gz = gr * rz;
-    const double *qj = q0 + NPACK * j;
-    const double volj = qj[PVOL];
-    // the time step's signal speed at order 2, the largest relative normal speed
-    // |u_i - u_j| of the pairs (every pair, as the pair loop sees them, in its arithmetic)
-    {
-      const double rinv = g[PG_RINV];
-      const double ex = rx * rinv, ey = ry * rinv, ez = D3 ? rz * rinv : 0.0;
-      const double ui = D3 ? vxi * ex + vyi * ey + vzi * ez : vxi * ex + vyi * ey;
-      const double uj = D3 ? qj[PV] * ex + qj[PV + 1] * ey + qj[PV + 2] * ez
-                           : qj[PV] * ex + qj[PV + 1] * ey;
-      const double app = std::fabs(ui - uj);
-      vsi = app > vsi ? app : vsi;
-      if (newton || j < nlocal) vs0[j] = app > vs0[j] ? app : vs0[j];
+  // the signal speed here only in the runs with strength (the fluids' order-2 pair loop takes
+  // it from contact_pairs' u_i, u_j: the same values)
+  auto sums = [&](auto with_vsig) {
+    for (int k = 0; k < n; k++) {
+      const int j = jl[k];
+      // G e = grad_i W_ij, e = (x_j - x_i)/r
+      const double *g = pg + S * k;
+      const double gr = g[PG_G] * g[PG_RINV];
+      const double rx = x0[3 * j] - xi, ry = x0[3 * j + 1] - yi;
+      const double rz = D3 ? x0[3 * j + 2] - zi : 0.0;
+      const double gx = gr * rx, gy = gr * ry, gz = gr * rz;
+      const double *qj = q0 + NPACK * j;
+      const double volj = qj[PVOL];
+      // the time step's signal speed at order 2, the largest relative normal speed
+      // |u_i - u_j| of the pairs (every pair, as the pair loop sees them, in its arithmetic)
+      if constexpr (decltype(with_vsig)::value) {
+        const double rinv = g[PG_RINV];
+        const double ex = rx * rinv, ey = ry * rinv, ez = D3 ? rz * rinv : 0.0;
+        const double ui = D3 ? vxi * ex + vyi * ey + vzi * ez : vxi * ex + vyi * ey;
+        const double uj = D3 ? qj[PV] * ex + qj[PV + 1] * ey + qj[PV + 2] * ez
+                             : qj[PV] * ex + qj[PV + 1] * ey;
+        const double app = std::fabs(ui - uj);
+        vsi = app > vsi ? app : vsi;
+        if (newton || j < nlocal) vs0[j] = app > vs0[j] ? app : vs0[j];
+      }
+      if constexpr (KGC) {
+        // the moment matrix of every neighbour (the pair force sees them all): (x_j - x_i) G e,
+        // the same for j (both factors change sign)
+        double mm[6];
+        mm[0] = rx * gx;
+        mm[1] = ry * gy;
+        if constexpr (D3) {
+          mm[2] = rz * gz;
+          mm[3] = rx * gy;
+          mm[4] = rx * gz;
+          mm[5] = ry * gz;
+        } else {
+          mm[2] = rx * gy;
+        }
+        // and the number-weighted moment matrix N of the own material (the neighbours the
+        // density rate sums over): r G e e, no volumes, so that the rate follows the positions
+        // alone. M and N in the two lanes of a v2d, entry by entry (the sums' layout until
+        // finish_correction: M_a at GB + 2a, N_a at GB + 2a + 1), weights (V_j, 1) and (V_i, 1):
+        // 1 mm is mm. A pair of two materials adds 0 mm to N: a sum that starts at +0 never is
+        // -0, so adding a zero of either sign leaves its bits as they were
+        double *mj = gf + NG * j + GB;
+        const double own = (!MAT || mat[type[j]] == mati) ? 1.0 : 0.0;
+        const v2d wi = {volj, own}, wj = {voli, own};
+        for (int a = 0; a < NB; a++) store2(gi + GB + 2 * a, load2(gi + GB + 2 * a) + wi * mm[a]);
+        if (newton || j < nlocal)
+          for (int a = 0; a < NB; a++) store2(mj + 2 * a, load2(mj + 2 * a) + wj * mm[a]);
+      }
+      if constexpr (MAT)
+        if (mat[type[j]] != mati) continue;
+      const double dp = qj[PP] - pi;
+      const double dvx = qj[PV] - vxi, dvy = qj[PV + 1] - vyi;
+      // the x, y components in the two lanes of a register (v2d, as in eval), z alone; every
+      // piece is read and written with one width at one place (store forwarding)
+      const v2d gxy = {gx, gy};
+      const v2d tp = dp * gxy, tv = v2d{dvx, dvy} * gxy;
+      const double dvz = D3 ? qj[PV + 2] - vzi : 0.0;
+      const double drh = RHO ? qj[PRHO] - rhoi : 0.0;
+      const v2d to = 0.5 * (v2d{dvx, dvx} * v2d{gy, gz} + v2d{dvy, dvz} * v2d{gx, gx});
+      const double txy = 0.5 * (dvx * gy + dvy * gx), tyz = 0.5 * (dvy * gz + dvz * gy);
+      const v2d tr = drh * gxy;
+      auto add = [&](double *y, double a) {
+        store2(y + GP, load2(y + GP) + a * tp);
+        store2(y + GV, load2(y + GV) + a * tv);
+        if constexpr (D3) {
+          y[GP + 2] += a * (dp * gz);
+          y[GV + 2] += a * (dvz * gz);
+          store2(y + GV + 3, load2(y + GV + 3) + a * to);
+          y[GV + 5] += a * tyz;
+        } else {
+          y[GV + 2] += a * txy;
+        }
+        if constexpr (RHO) {
+          store2(y + GR, load2(y + GR) + a * tr);
+          if constexpr (D3) y[GR + 2] += a * (drh * gz);
+        }
+      };
+      add(gi, volj);
+      // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
+      if (newton || j < nlocal) add(gf + NG * j, voli);
     }
-    if constexpr (KGC) {
-      // the moment matrix of every neighbour (the pair force sees them all): (x_j - x_i) G e,
-      // the same for j (both factors change sign)
-      double mm[6];
-      mm[0] = rx * gx;
-      mm[1] = ry * gy;
-      if constexpr (D3) {
-        mm[2] = rz * gz;
-        mm[3] = rx * gy;
-        mm[4] = rx * gz;
-        mm[5] = ry * gz;
-      } else {
-        mm[2] = rx * gy;
-      }
-      // and the number-weighted moment matrix N of the own material (the neighbours the
-      // density rate sums over): r G e e, no volumes, so that the rate follows the positions
-      // alone. M and N in the two lanes of a v2d, entry by entry (the sums' layout until
-      // finish_correction: M_a at GB + 2a, N_a at GB + 2a + 1), weights (V_j, 1) and (V_i, 1):
-      // 1 mm is mm. A pair of two materials adds 0 mm to N: a sum that starts at +0 never is
-      // -0, so adding a zero of either sign leaves its bits as they were
-      double *mj = gf + NG * j + GB;
-      const double own = (!MAT || mat[type[j]] == mati) ? 1.0 : 0.0;
-      const v2d wi = {volj, own}, wj = {voli, own};
-      for (int a = 0; a < NB; a++) store2(gi + GB + 2 * a, load2(gi + GB + 2 * a) + wi * mm[a]);
-      if (newton || j < nlocal)
-        for (int a = 0; a < NB; a++) store2(mj + 2 * a, load2(mj + 2 * a) + wj * mm[a]);
-    }
-    if constexpr (MAT)
-      if (mat[type[j]] != mati) continue;
-    const double dp = qj[PP] - pi;
-    const double dvx = qj[PV] - vxi, dvy = qj[PV + 1] - vyi;
-    // the x, y components in the two lanes of a register (v2d, as in eval), z alone; every
-    // piece is read and written with one width at one place (store forwarding)
-    const v2d gxy = {gx, gy};
-    const v2d tp = dp * gxy, tv = v2d{dvx, dvy} * gxy;
-    const double dvz = D3 ? qj[PV + 2] - vzi : 0.0;
-    const double drh = RHO ? qj[PRHO] - rhoi : 0.0;
-    const v2d to = 0.5 * (v2d{dvx, dvx} * v2d{gy, gz} + v2d{dvy, dvz} * v2d{gx, gx});
-    const double txy = 0.5 * (dvx * gy + dvy * gx), tyz = 0.5 * (dvy * gz + dvz * gy);
-    const v2d tr = drh * gxy;
-    auto add = [&](double *y, double a) {
-      store2(y + GP, load2(y + GP) + a * tp);
-      store2(y + GV, load2(y + GV) + a * tv);
-      if constexpr (D3) {
-        y[GP + 2] += a * (dp * gz);
-        y[GV + 2] += a * (dvz * gz);
-        store2(y + GV + 3, load2(y + GV + 3) + a * to);
-        y[GV + 5] += a * tyz;
-      } else {
-        y[GV + 2] += a * txy;
-      }
-      if constexpr (RHO) {
-        store2(y + GR, load2(y + GR) + a * tr);
-        if constexpr (D3) y[GR + 2] += a * (drh * gz);
-      }
-    };
-    add(gi, volj);
-    // grad_j W_ji = -grad_i W_ij and f_i - f_j = -(f_j - f_i): same sign
-    if (newton || j < nlocal) add(gf + NG * j, voli);
+  };
+  if (vsig_in_sums) {
+    sums(std::true_type());
+    vs0[i] = vsi > vs0[i] ? vsi : vs0[i];
+  } else {
+    sums(std::false_type());
   }
   double *g = gf + NG * i;
   for (int a = 0; a < NG; a++) g[a] += gi[a];
-  vs0[i] = vsi > vs0[i] ? vsi : vs0[i];
 }
 
 /* ----------------------------------------------------------------------
