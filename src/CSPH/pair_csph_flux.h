@@ -7,7 +7,9 @@
 
 // The pair loop of pair csph (eval) and the choice of its instantiation (select_eval),
 // included by the files that instantiate it: pair_csph_flux_o1.cpp (order 1) and
-// pair_csph_flux_o2.cpp (order 2), so that the two compile in parallel.
+// pair_csph_flux_o2.cpp (order 2), so that the two compile in parallel. The fluid loops of
+// order 2 take each particle's pairs from contact_pairs (pair_csph_contact.h, two pairs at a
+// time) and only do the sums here; the solids and order 1 compute their pairs in this loop.
 //
 // Instantiated are the combinations that can occur: the loops over stored pairs (order 2,
 // summation density) take G from collect_pairs and are made once for all kernels

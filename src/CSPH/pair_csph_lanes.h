@@ -5,8 +5,8 @@
    version 2 (GPL-2.0), the license of LAMMPS.
 ------------------------------------------------------------------------- */
 
-// two doubles in the lanes of one SSE2 register for the order-2 passes of pair csph (the
-// gradients and the reconstruction in the pair loop), and the slope limiters on them
+// two doubles in the lanes of one SSE2 register for the passes of pair csph (the gradients,
+// the range scan, the order-2 pairs of contact_pairs), and the slope limiters on them
 
 #ifndef LMP_PAIR_CSPH_LANES_H
 #define LMP_PAIR_CSPH_LANES_H
