@@ -107,16 +107,7 @@ inline void PairCSPH::contact_pairs(int i, int n, const int *jl, const double *p
     // weights of xx yy (zz) xy (xz yz)), each side's sum in the order of slope_pair
     const v2d hw[3] = {0.5 * dx, 0.5 * dy, 0.5 * dz};
     v2d ew[6];
-    ew[0] = hw[0] * ex;
-    ew[1] = hw[1] * ey;
-    if constexpr (D3) {
-      ew[2] = hw[2] * ez;
-      ew[3] = 2.0 * hw[0] * ey;
-      ew[4] = 2.0 * hw[0] * ez;
-      ew[5] = 2.0 * hw[1] * ez;
-    } else {
-      ew[2] = 2.0 * hw[0] * ey;
-    }
+    CSPH::halfstep_weights<D3>(hw, ex, ey, ez, ew);
     auto slopes = [&](const v2d *g, int off, const v2d *w, int m, v2d &si, v2d &sj) {
       si = g[0] * w[0];
       sj = two(ga, gb, off) * w[0];

@@ -248,16 +248,7 @@ template <class FLUX, int RECON, int SOLVER, int KERNEL, int FLAGS> void PairCSP
           const double *gj = gf + NG * j;
           // e.grad(v).d/2 from the symmetric part: weights of xx yy (zz) xy (xz yz)
           double ew[6];
-          ew[0] = hw[0] * ex;
-          ew[1] = hw[1] * ey;
-          if constexpr (D3) {
-            ew[2] = hw[2] * ez;
-            ew[3] = 2.0 * hw[0] * ey;
-            ew[4] = 2.0 * hw[0] * ez;
-            ew[5] = 2.0 * hw[1] * ez;
-          } else {
-            ew[2] = 2.0 * hw[0] * ey;
-          }
+          CSPH::halfstep_weights<D3>(hw, ex, ey, ez, ew);
           const CSPH::v2d lp = CSPH::limit_pair<RECON>(CSPH::slope_pair<D3 ? 3 : 2>(gi + GP, gj + GP, hw), 0.5 * (pj - pi_n));
           const CSPH::v2d lu = CSPH::limit_pair<RECON>(CSPH::slope_pair<D3 ? 6 : 3>(gi + GV, gj + GV, ew), 0.5 * (uj - ui));
           const double pl = pi_n + lp[0], pr = pj - lp[1];

@@ -69,6 +69,23 @@ template <int K> inline v2d kernel_g2(v2d q)
 ------------------------------------------------------------------------- */
 
 // the changes over half the pair distance, sum_a g[a] w[a] for i's and j's gradients
+// the weights of e.grad(v).d/2 from the symmetric part of grad v (xx yy (zz) xy (xz yz)) for
+// the half distance hw = d/2 along e: the order-2 reconstruction of the velocity (T = double for
+// one pair, v2d for two; the same operations, so the same bits)
+template <bool D3, class T> inline void halfstep_weights(const T *hw, T ex, T ey, T ez, T *ew)
+{
+  ew[0] = hw[0] * ex;
+  ew[1] = hw[1] * ey;
+  if constexpr (D3) {
+    ew[2] = hw[2] * ez;
+    ew[3] = 2.0 * hw[0] * ey;
+    ew[4] = 2.0 * hw[0] * ez;
+    ew[5] = 2.0 * hw[1] * ez;
+  } else {
+    ew[2] = 2.0 * hw[0] * ey;
+  }
+}
+
 template <int N> inline v2d slope_pair(const double *gi, const double *gj, const double *w)
 {
   v2d s = v2d{gi[0], gj[0]} * w[0];
