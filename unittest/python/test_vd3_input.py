@@ -189,6 +189,30 @@ def test_restart_keeps_decomposition(run, tmp_path):
     assert other.thermo[-1][-1]["Atoms"] == 864
 
 
+def test_restart_continues_the_centroidal_moves(run, tmp_path):
+    """The default (centroidal) move keeps a per-cell state between moves (the trend of its
+    load, the load of the trial it kept): a run read back from a restart moves its generators
+    as the uninterrupted run does, not only from the same generators."""
+    fix = "fix b all vd3/balance 20 cells cells.txt\n"
+    out = THERMO + "thermo 50\n"
+    full = run(LJ_MELT + "vd3 init random 8\n" + fix + out + "run 300\n", nprocs=4,
+               cwd=tmp_path / "full")
+    first = run(LJ_MELT + "vd3 init random 8\n" + fix + out + "run 200\nwrite_restart r.bin\n",
+                nprocs=4, cwd=tmp_path / "a")
+    assert full.ok and first.ok, first.stdout[-2000:]
+    rest = ("read_restart ../a/r.bin\nneighbor 0.3 bin\nneigh_modify every 10 delay 0 check no\n"
+            "vd3 init random 99\nfix 1 all nve\n" + fix + out + "run 100\n")
+    second = run(rest, nprocs=4, cwd=tmp_path / "b")
+    assert second.ok, second.stdout[-2000:]
+    assert "fix vd3/balance: 4 generators from restart" in second.stdout
+    g_full, g_rest = _generators(tmp_path / "full" / "cells.txt"), _generators(
+        tmp_path / "b" / "cells.txt")
+    assert g_full != _first_generators(tmp_path / "b" / "cells.txt")    # the cells moved
+    for p in range(4):
+        assert g_rest[p] == pytest.approx(g_full[p], abs=1e-8), p
+    assert_same_thermo(second.thermo[-1], full.thermo[-1][4:], 1e-8)
+
+
 def test_quasi_2d_slab(run, tmp_path):
     base = LJ_MELT.replace("region box block 0 6 0 6 0 6", "region box block 0 8 0 8 0 2")
     steps = THERMO + "thermo 100\nrun 500\n"
