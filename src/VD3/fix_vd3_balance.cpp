@@ -1379,24 +1379,28 @@ double FixVD3Balance::compute_vector(int i)
 }
 
 /* ----------------------------------------------------------------------
-   restart: nprocs, then the generators (box fractions) and weights of every rank
+   restart: -nprocs, then the generators (box fractions) and weights of every rank, then
+   every rank's state of the centroidal move (kept_load, last_gained: the trend of its
+   load). A positive count is the format without that state (files of earlier versions).
 ------------------------------------------------------------------------- */
 
 void FixVD3Balance::write_restart(FILE *fp)
 {
   CommVD3 *c = vd3();
   const int nprocs = comm->nprocs;
-  // the comm holds its neighbourhood only: every rank's generator and weight gathered to
-  // rank 0, which writes the file (4 P doubles there, as LAMMPS passes every atom of the
-  // restart through rank 0; 4 doubles on the others)
+  // the comm holds its neighbourhood only: every rank's generator, weight and move state
+  // gathered to rank 0, which writes the file (6 P doubles there, as LAMMPS passes every atom
+  // of the restart through rank 0; 6 doubles on the others)
+  constexpr int NREC = 6;
   const double *f = c->held_frac(comm->me);
-  const double mine[4] = {f[0], f[1], f[2], c->held_weight(comm->me)};
-  std::vector<double> buf, all(comm->me == 0 ? 4 * nprocs : 0);
-  MPI_Gather(mine, 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, 0, world);
+  const double mine[NREC] = {f[0], f[1], f[2], c->held_weight(comm->me), kept_load, last_gained};
+  std::vector<double> buf, all(comm->me == 0 ? NREC * nprocs : 0);
+  MPI_Gather(mine, NREC, MPI_DOUBLE, all.data(), NREC, MPI_DOUBLE, 0, world);
   if (comm->me == 0) {
-    buf.push_back(nprocs);
-    for (int p = 0; p < nprocs; p++) buf.insert(buf.end(), &all[4 * p], &all[4 * p] + 3);
-    for (int p = 0; p < nprocs; p++) buf.push_back(all[4 * p + 3]);
+    buf.push_back(-nprocs);
+    for (int p = 0; p < nprocs; p++) buf.insert(buf.end(), &all[NREC * p], &all[NREC * p] + 3);
+    for (int p = 0; p < nprocs; p++) buf.push_back(all[NREC * p + 3]);
+    for (int p = 0; p < nprocs; p++) buf.insert(buf.end(), &all[NREC * p + 4], &all[NREC * p] + NREC);
     int size = buf.size() * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(buf.data(), sizeof(double), buf.size(), fp);
@@ -1406,7 +1410,8 @@ void FixVD3Balance::write_restart(FILE *fp)
 void FixVD3Balance::restart(char *buf)
 {
   auto *dbuf = (double *) buf;
-  const int n = static_cast<int>(dbuf[0]);
+  const bool with_state = dbuf[0] < 0.0;
+  const int n = static_cast<int>(std::fabs(dbuf[0]));
   if (n != comm->nprocs) {
     if (comm->me == 0)
       error->warning(FLERR, "fix vd3/balance: restart has {} generators for {} MPI ranks; "
@@ -1415,6 +1420,15 @@ void FixVD3Balance::restart(char *buf)
   }
   std::vector<double> frac(dbuf + 1, dbuf + 1 + 3 * n), w(dbuf + 1 + 3 * n, dbuf + 1 + 4 * n);
   vd3()->set_generators(frac, w);
+  // the run goes on from these cells: no setup moves (initial), which would take the
+  // generators to their atoms' centroids afresh (the default's 100 centroidal steps moved a
+  // 2-d expansion's cells away from those written, 919 atoms migrating at the read), and the
+  // centroidal move's trend of the loads continues
+  initial_done = 1;
+  if (with_state) {
+    kept_load = dbuf[1 + 4 * n + 2 * comm->me];
+    last_gained = dbuf[1 + 4 * n + 2 * comm->me + 1];
+  }
   if (comm->me == 0) utils::logmesg(lmp, "fix vd3/balance: {} generators from restart\n", n);
 }
 
