@@ -95,19 +95,10 @@ def cmd_lattice(args):
                       f" | {100.0 * bias:+.3f} % |")
 
 
-def read_dump(path):
-    lines = Path(path).read_text().split("\n")
-    k = next(i for i, line in enumerate(lines) if line.startswith("ITEM: BOX BOUNDS"))
-    ylo, yhi = (float(v) for v in lines[k + 2].split()[:2])
-    k = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    cols = lines[k].split()[2:]
-    data = np.array([[float(v) for v in line.split()] for line in lines[k + 1:] if line.strip()])
-    return {c: data[:, n] for n, c in enumerate(cols)}, yhi - ylo
-
-
 def cmd_dump(args):
     from csph_vd3.cases import riemann_problems as R
     from csph_vd3.cases import strips
+    from csph_vd3.cases.measure import read_dump
     spec = R.RIEMANN[args.case]
     if args.dump:
         dump = Path(args.dump)
@@ -115,8 +106,10 @@ def cmd_dump(args):
         folder = Path(tempfile.mkdtemp(prefix="plateau-"))
         strips.run(args.case, "csph", args.res, cwd=folder)
         dump = folder / "final.dump"
-    a, ly = read_dump(dump)
+    a = read_dump(dump)
     dx = 1.0 / args.res
+    rows = strips.ROWS
+    ly = rows * dx    # the strip's periodic width (square lattice)
     h = 1.6 * dx    # the strips' pair_coeff h
     f, norm = KERNELS["wendland/c2"]
     n0 = (1.0 + lattice_error("wendland/c2", "sq", 1.0, 1.6)) / dx ** 2
@@ -136,7 +129,6 @@ def cmd_dump(args):
     rho_sum = (rho0 * n / n0).mean()
     # the count over the columns' extent: N particles in columns of `rows` span (N/rows - 1)
     # column spacings (a count over the window itself is off by up to a column at each end)
-    rows = round(ly / dx)
     rho_count = a["mass"][sel].mean() * (len(sel) - rows) / ((x[sel].max() - x[sel].min()) * ly)
     from csph_vd3.exact.riemann import sample
     t = float(args.time) if args.time else spec.t_end
