@@ -2,10 +2,12 @@
 
     LAMMPS_PLUGIN_PATH=<plugins> build/venv/bin/python bench/vd3/sparse.py [--scenes disk sphere jet]
         [--methods rcb vd3 vd3old] [--args "keywords"] [--vd3 "keywords"] [--np 8] [--nsteps 3000]
-        [--tag NAME] [--no-save]
+        [--tag NAME] [--seed S] [--jitter S] [--no-save]
 
 --args: keywords of fix vd3/balance (method vd3x); --vd3: keywords of the vd3 command (e.g.
-"relay 0"). --no-save: print only (the run folders keep owners.dump).
+"relay 0"). --seed S: velocity seed S instead of 87287; --jitter S: the lattice start displaced
+by up to 1e-6 sigma (seed S: no atom on a face of the starting cells). --no-save: print only
+(the run folders keep owners.dump).
 
 For every rebalance step r (multiples of the rebalance interval), from the owners dumped at r - 1
 and r: the imbalance before it (max/mean atoms owned at r - 1) and the atoms whose owner changed
@@ -54,7 +56,8 @@ def dump_steps(path):
     return [int(lines[i + 1]) for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
 
 
-def run(scene, method, args="", nprocs=8, nsteps=3000, every=100, tag=None, vd3=""):
+def run(scene, method, args="", nprocs=8, nsteps=3000, every=100, tag=None, vd3="", seed=None,
+        jitter=None):
     name = f"{scene}_{tag or method}"
     cwd = RUNS / f"sparse_{name}"
     variables = {"scene": scene, "method": "vd3x" if args else method, "nsteps": nsteps,
@@ -63,6 +66,10 @@ def run(scene, method, args="", nprocs=8, nsteps=3000, every=100, tag=None, vd3=
         variables["args"] = args
     if vd3:
         variables["vd3"] = vd3
+    if seed:
+        variables["seed"] = seed
+    if jitter:
+        variables["jitter"] = jitter
     res = run_lammps((HERE / "in.vd3_sparse").read_text(), nprocs=nprocs, cwd=cwd,
                      variables=variables, timeout=1800)
     if not res.ok:
@@ -88,8 +95,9 @@ def table(data):
              "Per rebalance (every 100 steps): imbalance = max/mean atoms owned one step before it; "
              "moved = atoms whose owner changed from that step to the rebalance step. "
              "Oversubscribed ranks; no timings.", "",
-             "Regenerate: `LAMMPS_PLUGIN_PATH=<plugins> build/venv/bin/python "
-             "bench/vd3/sparse.py` (`--scenes`, `--methods` select).", "",
+             "Regenerate (all rows, one run each, ~5 min on 2 cores): `LAMMPS_PLUGIN_PATH=<plugins> "
+             "build/venv/bin/python bench/vd3/sparse.py --methods rcb rcbevery vd3 vd3old` "
+             "(`--scenes`, `--methods` select; rows of other runs are kept).", "",
              "| scene | method | atoms | ranks | imbalance mean / median / max | moved per "
              "rebalance mean / max | moved vs rcb | ranks without atoms (most) |",
              "|---|---|---|---|---|---|---|---|"]
@@ -114,13 +122,16 @@ def main():
     ap.add_argument("--tag")
     ap.add_argument("--np", type=int, default=8)
     ap.add_argument("--nsteps", type=int, default=3000)
+    ap.add_argument("--seed", type=int)
+    ap.add_argument("--jitter", type=int)
     ap.add_argument("--no-save", action="store_true")
     a = ap.parse_args()
     path = OUT / "sparse.json"
     data = json.loads(path.read_text()) if path.exists() else {}
     for scene in a.scenes:
         for method in ([a.tag or "vd3x"] if a.args else a.methods):
-            name, out = run(scene, method, a.args, a.np, a.nsteps, tag=a.tag, vd3=a.vd3)
+            name, out = run(scene, method, a.args, a.np, a.nsteps, tag=a.tag, vd3=a.vd3,
+                            seed=a.seed, jitter=a.jitter)
             data[f"{scene}/{a.tag or method}"] = out
     if not a.no_save:
         OUT.mkdir(exist_ok=True)
