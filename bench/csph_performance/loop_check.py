@@ -4,7 +4,8 @@
 Runs a small periodic two-type gas with a random velocity field (Mach ~0.25, so limiters and
 the Riemann solvers all act) for every variant: 2-D/3-D x order/solver/limiter x density
 closure x (default, h adaptive, newton off, cubic, wendland/c4, wall, correction kernel at
-order 2), and the package default (pair_style csph with no keyword) per closure, 30 steps, and keeps the
+order 2), the package default (pair_style csph with no keyword) per closure and on one gas
+(continuity: the number density from W_n where compressed), 30 steps, and keeps the
 thermo of compute csph/totals printed with 17 digits.  Save with the old plugins, compare with
 the new:
 
@@ -44,6 +45,9 @@ def variants():
         # kernel correction, h adaptive), once per density closure
         for dens in ("continuity", "summation", "riemann"):
             yield dim, 2, "vanleer", "hllc", dens, "default"
+        # the default on one gas (type 1 only): no particle at a material interface, so the
+        # number density comes from W_n where compressed (ndensity compressed, continuity only)
+        yield dim, 2, "vanleer", "hllc", "continuity", "default1"
 
 
 # (dim, order, limiter, solver, density, extra): each solver, limiter, closure, kernel and option
@@ -60,6 +64,7 @@ QUICK = [
     (3, 2, "minmod", "acoustic", "continuity", "newtonoff"),
     (2, 2, "vanleer", "hllc", "continuity", "kgc"),
     (3, 2, "minmod", "impedance", "riemann", "kgc"),
+    (2, 2, "vanleer", "hllc", "continuity", "default1"),
 ]
 
 
@@ -76,13 +81,13 @@ def deck(dim, order, lim, solver, dens, extra):
         "atom_style atomic",
         f"lattice {'sc' if dim == 3 else 'sq'} 1.0 origin 0.5 0.5 {0.5 if dim == 3 else 0.0}",
         f"region box block 0 {n} 0 {n} {z} units box", "create_box 2 box", "create_atoms 1 box",
-        "set group all type/fraction 2 0.3 1234", "mass 1 1.0", "mass 2 2.0",
+        "" if extra == "default1" else "set group all type/fraction 2 0.3 1234", "mass 1 1.0", "mass 2 2.0",
         "velocity all create 0.3 4928459 dist gaussian units box",
         "velocity all set NULL NULL 0.0 units box" if dim == 2 else "",
         f"fix hub all csph density {dens}", "fix eos all csph/eos 1*2 ideal/gas 1.4",
         "set type 1 d_csph_rho 1.0", "set type 2 d_csph_rho 2.0",
         "set type 1 d_csph_e 2.5", "set type 2 d_csph_e 1.0",
-        "pair_style csph" if extra == "default" else
+        "pair_style csph" if extra in ("default", "default1") else
         f"pair_style csph kernel {ker} solver {solver} order {order}"
         + (f" limiter {lim}" if lim else "") + (" h adaptive 1.3" if extra == "hadapt" else "")
         + (f" wall xlo 0.0 wall xhi {n}.0" if extra == "wall" else "")
@@ -90,10 +95,22 @@ def deck(dim, order, lim, solver, dens, extra):
         # keeps the uncorrected loops apart from the corrected ones
         + (" correction kernel" if extra == "kgc" else " correction none" if order == 2 else ""),
         "fix refl all wall/reflect xlo EDGE xhi EDGE" if extra == "wall" else "",
-        "pair_coeff 1 1 1.2", "pair_coeff 2 2 1.0", "pair_coeff 1 2 1.1",
+        # default1: h at rest = the adaptive h of rho = m = 1 (1.6 spacings), so a compressed
+        # particle is at or below it
+        "pair_coeff * * 1.6" if extra == "default1" else
+        "pair_coeff 1 1 1.2\npair_coeff 2 2 1.0\npair_coeff 1 2 1.1",
         "neighbor 0.4 bin", "compute tot all csph/totals", "thermo_style custom step c_tot[*]",
         "thermo_modify format float %.17g", "thermo 10", "run 30"]
     return "\n".join(ln for ln in lines if ln) + "\n"
+
+
+def is_row(line):
+    """a thermo row: numbers only (not a line such as '0 settings made for ...')"""
+    try:
+        [float(x) for x in line.split()]
+    except ValueError:
+        return False
+    return True
 
 
 def run_all(selection=None):
@@ -104,7 +121,7 @@ def run_all(selection=None):
                            capture_output=True, env=run_env())
         err = [ln for ln in (r.stdout + r.stderr).splitlines() if "ERROR" in ln]
         rows = [ln for ln in r.stdout.splitlines()
-                if ln.split() and ln.split()[0] in ("0", "10", "20", "30")]
+                if ln.split() and ln.split()[0] in ("0", "10", "20", "30") and is_row(ln)]
         out[str(v)] = ("ERR " + err[0]) if err else "\n".join(rows)
     return out
 

@@ -48,7 +48,7 @@ static const char *const SOLVER_NAMES[] = {"acoustic", "impedance", "hllc", "exa
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
     comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), ngrad(ngrad_of(true, true)), grad(nullptr), pk(nullptr),
-    rates4(nullptr), nmax_rates4(0), nrate_comm(RATE_DC + 1), ndens_kernel(NDENS_KERNEL_DEFAULT), smooth_rate(SMOOTH_RATE_DEFAULT), ndens_w(false), nkc4(0.0), rates(nullptr), vsig(nullptr), dnk(nullptr), ncross(nullptr), cross_material(false), nmax_solid(0), qs(nullptr), vgrad(nullptr), fracture(false), nkept(0.0), fix_history(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), range_nall(-1), art_eps(ART_EPS_DEFAULT), hatom(nullptr), eta(ETA_DEFAULT),
+    rates4(nullptr), nmax_rates4(0), nrate_comm(RATE_DC + 1), ndens_kernel(NDENS_DEFAULT), smooth_rate(SMOOTH_RATE_DEFAULT), ndens_w(false), nkc4(0.0), rates(nullptr), vsig(nullptr), dnk(nullptr), ncross(nullptr), cross_material(false), nmax_solid(0), qs(nullptr), vgrad(nullptr), fracture(false), nkept(0.0), fix_history(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), range_nall(-1), art_eps(ART_EPS_DEFAULT), hatom(nullptr), eta(ETA_DEFAULT),
     eta_set(ETA_DEFAULT), h_given(false), hmin(HMIN_DEFAULT), hmax(HMAX_DEFAULT), expansion(EXPAND_ISOTROPIC), knorm(0.0), kself(0.0),
     dimension(3)
 {
@@ -132,7 +132,7 @@ void PairCSPH::settings(int narg, char **arg)
   art_eps = ART_EPS_DEFAULT;
   correct_kernel = true;    // the default at order 2 (fluids); order 1 has no gradient pass
   correction_given = false;
-  ndens_kernel = NDENS_KERNEL_DEFAULT;
+  ndens_kernel = NDENS_DEFAULT;
   smooth_rate = SMOOTH_RATE_DEFAULT;
   int iarg = 0;
   while (iarg < narg) {

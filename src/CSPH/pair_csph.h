@@ -122,6 +122,9 @@ class PairCSPH : public Pair {
   // compressed (h adaptive at or below its value at rest, h_i <= h_type; not with h fixed, not
   // at a material interface, not for solids: these keep the rate of the run's kernel)
   enum { NDENS_KERNEL = 0, NDENS_COMPRESSED = 1 };
+  // h_i <= h_type * NDENS_AT_REST is compressed or at rest: a relative margin far above the
+  // round-off of h (~1e-15 per step) and far below a compression that matters
+  static constexpr double NDENS_AT_REST = 1.0 + 1.0e-9;
   int ndens_kernel;
   // continuity with correction kernel, where the linear-exact rate is blended in (smooth flow,
   // a stretched lattice; pair_style csph smooth_rate): SMOOTH_REPLACE, rho follows the rate;
@@ -129,8 +132,10 @@ class PairCSPH : public Pair {
   // from the number-density rate as a correction of the ratio
   enum { SMOOTH_REPLACE = 0, SMOOTH_CORRECT = 1 };
   int smooth_rate;
-  // the defaults of the keywords ndensity and smooth_rate
-  static constexpr int NDENS_KERNEL_DEFAULT = NDENS_KERNEL, SMOOTH_RATE_DEFAULT = SMOOTH_REPLACE;
+  // the defaults of the keywords ndensity and smooth_rate: W_n where compressed (its aliasing
+  // error 20x below W_C2's: the shocked plateaus' offset goes, the collision's order rises to
+  // 0.9, for ~10 % more instructions per step; csph_method.rst "What the kernel sum leaves")
+  static constexpr int NDENS_DEFAULT = NDENS_COMPRESSED, SMOOTH_RATE_DEFAULT = SMOOTH_REPLACE;
   // the sums of W_n are taken in this step (ndensity compressed in a fluid run at order 2 with
   // h adaptive and wendland/c2; the other runs keep the run's kernel)
   bool ndens_w;

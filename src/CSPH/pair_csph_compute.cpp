@@ -429,8 +429,10 @@ void PairCSPH::compute(int eflag, int vflag)
       const bool interface = cross_material && ncross[i] > 0.0;
       // ndensity compressed: the sums of W_n where the particle is compressed, h adaptive at
       // or below its value at rest (the sums of a particle are of one kernel within the step:
-      // n, its change over the drift and its rate)
-      const bool wn = ndens_w && !interface && hatom[i] <= h[type[i]][type[i]];
+      // n, its change over the drift and its rate). A gas at rest has h at that value up to
+      // round-off: the margin puts it firmly on the W_n side, so that round-off (of positions
+      // carrying a uniform drift, say) does not choose the kernel
+      const bool wn = ndens_w && !interface && hatom[i] <= h[type[i]][type[i]] * NDENS_AT_REST;
       double self;
       bool smooth = false;
       if (eta > 0.0) {

@@ -112,8 +112,10 @@ def test_noh_planar_plateau_of_the_default_follows_the_positions(tmp_path):
     kernel_sum_ratio). With the rate kicked by the trapezoidal rule instead, Noh's planar
     plateau was 1.4 % low at every resolution (3.934 / 3.942 / 3.943 / 3.943 at 100 / 200 / 400
     / 800 per unit, L1(rho) order 0.36), an error of order cfl^2 (cfl 0.1: 3.978 at 100 per
-    unit). Now (measured): 3.9836 at cfl 0.3 and 3.9833 at cfl 0.1 at 100 per unit; what is
-    left is the kernel sum of the 4-fold compressed lattice (-0.24 %)."""
+    unit). Then 3.9836 at cfl 0.3 and 3.9833 at cfl 0.1 at 100 per unit, with the positions at
+    3.9910: the W_C2 kernel sum of the 4-fold compressed lattice (-0.19 %). With ndensity
+    compressed (the default, W_n where compressed), measured: rho 3.9887 / 3.9878 at cfl 0.3 /
+    0.1 against the positions' 3.9851 / 3.9833 (within 0.1 %)."""
     from csph_vd3.cases import noh
     from csph_vd3.cases.measure import read_dump, run_input
     from csph_vd3.cases.methods import method as get_method
@@ -127,9 +129,23 @@ def test_noh_planar_plateau_of_the_default_follows_the_positions(tmp_path):
         st = meth.state(read_dump(folder / "final.dump"), mats)
         core = (np.abs(st["x"]) > 0.05) & (np.abs(st["x"]) < 0.15)
         plateau[cfl] = float(st["rho"][core].mean())
-        # mass and positions: 4 rows of particles dx apart across, so 4 x 0.2 / dx particles
-        # in the two bands are a density of 4 whatever rho says
-        assert abs(core.sum() / 4 / (0.2 * 100) - 4.0) < 0.05, core.sum()
+        # the density of the positions: 4 rows dx = 0.01 apart across, so a row's particles
+        # at mean spacing s along x are a density of dx / s whatever rho says (the spacing, not
+        # the count in the bands: a shift of a fraction of a spacing changes the count by one
+        # per row and band, 2.5 %)
+        x, y = np.asarray(st["x"]), np.round(np.asarray(read_dump(folder / "final.dump")["y"]), 4)
+        spacing = []
+        for side in (1.0, -1.0):
+            band = (side * x > 0.05) & (side * x < 0.15)
+            for row in np.unique(y[band]):
+                xr = np.sort(x[band & (y == row)])
+                spacing.append((xr[-1] - xr[0]) / (len(xr) - 1))
+        assert len(spacing) == 8, spacing
+        positions = 0.01 / float(np.mean(spacing))
+        print(f"\ncfl {cfl}: rho plateau {plateau[cfl]:.5f}, density of the positions {positions:.5f}")
+        assert abs(positions / 4.0 - 1.0) < 0.006, positions
+        # rho follows the positions (W_n's lattice error, ndensity compressed)
+        assert abs(plateau[cfl] / positions - 1.0) < 0.002, (plateau[cfl], positions)
     assert abs(plateau[0.3] / 4.0 - 1.0) < 0.006, plateau
     assert abs(plateau[0.3] - plateau[0.1]) < 0.002, plateau
 
@@ -166,13 +182,17 @@ def test_noh_planar_plateau_riemann(tmp_path):
 
 def test_sedov_shock_radius(tmp_path):
     """Sedov 2-D (energy in r < 0.1) at the package's default setting (o2 hllc van Leer,
-    h adaptive within [1, 2] x 1.6 dx, number-density continuity): at 30/unit the shock radius
-    is 1.8 % short and L1(rho) 0.274 (the former rule, h adaptive without a lower bound and the
-    volume-form density rate: 0.61 % and 0.38). Bounds: measured + 15 %."""
+    h adaptive within [1, 2] x 1.6 dx, number-density continuity, ndensity compressed): at
+    30/unit the shock radius (half height of the binned density jump) is 2.23 % short and
+    L1(rho) 0.271; with ndensity kernel (the default before) 0.85 % and 0.245: W_n's higher
+    shell (peak 3.60 against 3.18, exact 6) puts the half height further in, and L1(rho) is
+    6-12 % higher at 20-60 per unit (bench/csph_verification/results/README.md). Earlier
+    rules: 1.8 % and 0.274; h adaptive without a lower bound and the volume-form density rate:
+    0.61 % and 0.38. Bounds: measured + 15 %."""
     m = run_case("sedov", "csph-default", 30, cwd=tmp_path)
     _physical(m)
-    assert m.l1["R"] < 0.021, m.extra
-    assert m.l1["rho"] < 0.32, m.l1
+    assert m.l1["R"] < 0.026, m.extra
+    assert m.l1["rho"] < 0.312, m.l1
 
 
 @pytest.mark.xfail(strict=True, reason=(
@@ -313,15 +333,18 @@ def test_tin_air_interface_default(tmp_path):
     """tin-air at the package default (csph-default, 100 per mm): the interface stays sharp
     (no tin particle ahead of the first air particle, no air behind the last tin one) and the
     air between the contact and its shock is near its exact state: L1 of the air density
-    0.041 of the exact 6.49 kg/m^3 (0.095 and 8 interpenetrated particles while the pairs of
-    two materials added nothing to the density closure; 0.122 / 0.030 / 0.017 at 50 / 200 /
-    400 per mm, bench/csph_verification/README.md)."""
+    0.0649 of the exact 6.49 kg/m^3 with ndensity compressed (0.130 / 0.052 / 0.034 at 50 /
+    200 / 400 per mm, bench/csph_verification/results/README.md; the tin's L1(rho) 22 % and
+    L1(p) 31 % lower than with ndensity kernel at 400, the air's twice as high); with ndensity
+    kernel (the default before) 0.041 (0.122 / 0.030 / 0.017 at 50 / 200 / 400); 0.095 and 8
+    interpenetrated particles while the pairs of two materials added nothing to the density
+    closure. Bound: measured + 15 %."""
     m = run_case("tin_air", "csph-default", 100, cwd=tmp_path)
     e = m.extra
     print(f"\nmixed {e['mixed_particles']}, L1 rho_air {m.l1['rho_air']:.4f}, u_if "
           f"{e['interface_velocity']:.1f} m/s (exact {e['u_star_exact']:.1f})")
     assert e["mixed_particles"] == 0, e
-    assert m.l1["rho_air"] < 0.06, m.l1
+    assert m.l1["rho_air"] < 0.075, m.l1
     assert m.l1["u_fs"] < 0.005, e
 
 

@@ -158,8 +158,10 @@ class CSPH(Method):
         hopt = " h fixed"
         if self.hadapt:
             # h_i = hadapt (m_i/rho_i)^(1/d) up to the pair_coeff h = hmax spacings, with no lower
-            # bound (hmin 0.001): the rule these named methods were measured with
-            hopt, h = f" h adaptive {float(self.hadapt)!r} hmin 0.001 hmax 1", self.hmax * dx
+            # bound (hmin 0.001), and the run's kernel for the number density (ndensity kernel:
+            # with h capped at the pair_coeff value every particle would count as compressed):
+            # the rule these named methods were measured with
+            hopt, h = f" h adaptive {float(self.hadapt)!r} hmin 0.001 hmax 1 ndensity kernel", self.hmax * dx
         return (f"pair_style csph kernel {self.kernel} solver {self.solver} {order}{hopt}"
                 f"{_walls(walls)}\n"
                 f"pair_coeff * * {float(h)!r}\n"
