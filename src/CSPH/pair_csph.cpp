@@ -7,7 +7,7 @@
 
 // pair_style csph [kernel wendland/c2|wendland/c4|cubic] [solver acoustic|impedance|hllc]
 //                 [order 1|2] [limiter minmod|vanleer] [h fixed|adaptive eta [hmin a] [hmax b] [expansion uniaxial|isotropic]]
-//                 [artificial_stress eps] [wall face coord ...]
+//                 [artificial_stress eps] [wall face coord [friction mu] ...]
 // pair_coeff I J h
 //
 // For a pair (i,j), e = (x_j - x_i)/r, G = -dW/dr >= 0 (so grad_i W_ij = G e), V = m/rho:
@@ -214,8 +214,18 @@ void PairCSPH::settings(int narg, char **arg)
       w.dim = val[0] - 'x';
       w.side = val.substr(1) == "lo" ? -1 : 1;
       w.coord = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      // the wall's own option: friction mu (Coulomb, solids; 0 = free slip, the default)
+      if (iarg + 3 < narg && strcmp(arg[iarg + 3], "friction") == 0) {
+        if (iarg + 4 >= narg) utils::missing_cmd_args(FLERR, "pair_style csph wall friction", error);
+        w.mu = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
+        if (!(w.mu >= 0.0))
+          error->all(FLERR, iarg + 4, "Pair csph wall friction mu must be >= 0, not {}", arg[iarg + 4]);
+        iarg += 2;
+      }
       walls.push_back(w);
       iarg++;
+    } else if (kw == "friction") {
+      error->all(FLERR, iarg, "Pair csph friction is an option of a wall: wall face coord friction mu");
     } else if (kw == "correction") {
       correction_given = true;
       if (val == "none")
@@ -279,6 +289,10 @@ void PairCSPH::init_style()
   // wall forces are not pairwise: f.r over the atoms would depend on the origin and on which
   // periodic image took them, so with walls the virial is always tallied per interaction
   if (!walls.empty()) no_virial_fdotr_compute = 1;
+  for (const auto &w : walls)
+    if (w.mu > 0.0 && modify->get_fix_by_style("^csph/strength$").empty() && comm->me == 0)
+      error->warning(FLERR, "Pair csph wall friction acts on solid particles (fix csph/strength) "
+                     "only: fluids take no tangential traction, this run has no solid");
   hub->require_gas(solver == EXACT ? "pair_style csph solver exact" : "");
   if (solver == EXACT && !modify->get_fix_by_style("^csph/strength$").empty())
     error->all(FLERR, "Pair csph solver exact needs a gas and does not work with strength (fix "
@@ -388,8 +402,14 @@ void PairCSPH::write_restart_settings(FILE *fp)
   }
   // expansion, ndensity and smooth_rate in one int (bits 0-3, 4-7, 8-11): a file of the
   // format before the last two (expansion alone, 0 or 1) reads as their defaults (0)
-  const int rule = expansion | (ndens_kernel << 4) | (smooth_rate << 8);
+  // bit 12: the walls' friction coefficients follow (written only if a wall has friction: a
+  // file without it is the format before friction, which reads as free slip)
+  bool friction = false;
+  for (const auto &w : walls) friction = friction || w.mu > 0.0;
+  const int rule = expansion | (ndens_kernel << 4) | (smooth_rate << 8) | (friction ? 1 << 12 : 0);
   fwrite(&rule, sizeof(int), 1, fp);
+  if (friction)
+    for (const auto &w : walls) fwrite(&w.mu, sizeof(double), 1, fp);
 }
 
 void PairCSPH::read_restart_settings(FILE *fp)
@@ -440,6 +460,10 @@ void PairCSPH::read_restart_settings(FILE *fp)
   expansion = rule & 15;
   ndens_kernel = (rule >> 4) & 15;
   smooth_rate = (rule >> 8) & 15;
+  for (auto &w : walls) {
+    if (comm->me == 0 && (rule >> 12) & 1) utils::sfread(FLERR, &w.mu, sizeof(double), 1, fp, nullptr, error);
+    MPI_Bcast(&w.mu, 1, MPI_DOUBLE, 0, world);
+  }
 }
 
 void PairCSPH::write_restart(FILE *fp)

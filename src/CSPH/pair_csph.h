@@ -264,12 +264,14 @@ class PairCSPH : public Pair {
     int dim;         // 0, 1, 2
     int side;        // -1 lo (fluid above coord), +1 hi (fluid below)
     double coord;
+    double mu = 0.0;    // Coulomb friction coefficient of a solid's contact (0: free slip)
   };
   std::vector<Wall> walls;
   template <int SOLVER, int KERNEL> void wall_terms();
   template <class Visit> void each_wall_pair(Visit visit) const;    // (i, j, wall), j = i first
   template <int KERNEL> void wall_density();    // mirror images in the summation density
   void wall_virial(int a, double fr, double dx, double dy, double dz);
+  void wall_virial_xyz(int a, const double *fa, double dx, double dy, double dz);
   using Loop = void (PairCSPH::*)();
   using WallLoop = void (PairCSPH::*)();
   WallLoop select_wall_loop() const;

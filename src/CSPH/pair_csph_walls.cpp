@@ -51,6 +51,17 @@ PairCSPH::WallLoop PairCSPH::select_wall_loop() const
    with d = x_b' - x_a
 ------------------------------------------------------------------------- */
 
+// the same for a force fa on a that is not along d (a wall's friction): -d (x) fa / 2
+void PairCSPH::wall_virial_xyz(int a, const double *fa, double dx, double dy, double dz)
+{
+  const double v[6] = {-0.5 * dx * fa[0], -0.5 * dy * fa[1], -0.5 * dz * fa[2],
+                       -0.5 * dx * fa[1], -0.5 * dx * fa[2], -0.5 * dy * fa[2]};
+  if (vflag_global)
+    for (int k = 0; k < 6; k++) virial[k] += v[k];
+  if (vflag_atom && (force->newton_pair || a < atom->nlocal))
+    for (int k = 0; k < 6; k++) vatom[a][k] += v[k];
+}
+
 void PairCSPH::wall_virial(int a, double fr, double dx, double dy, double dz)
 {
   const double s = 0.5 * fr;
@@ -186,7 +197,8 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
     const double G = gn * Kernel<KERNEL>::g(r * hi);
     const double ua = v[a][0] * ex + v[a][1] * ey + v[a][2] * ez;
     const double ub = vb[0] * ex + vb[1] * ey + vb[2] * ez;
-    // a solid's normal problem carries P - e.S.e; the wall takes no shear (free slip)
+    // a solid's normal problem carries P - e.S.e; without friction the wall takes no shear
+    // (free slip)
     double pa = p[a], pb = p[b];
     if (solid) {
       pa -= normal_stress(a, ex, ey, ez, -1);
@@ -203,6 +215,50 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
     f[a][1] -= fp * ey;
     f[a][2] -= fp * ez;
     if (vflag_either) wall_virial(a, fp / r, dx, dy, dz);
+    // a wall with friction, two solids (a and the image of b): Coulomb friction in the wall's
+    // frame. The wall-tangential traction t* of the shear problem of a against the no-slip
+    // image of b (the wall at rest: velocity -v_b, traction S_b.n, impedance Z_b; for a = b
+    // the rigid wall, t* = t_a - Z_a w_a, w* = 0), at most mu P* (P* > 0, the pair's
+    // compressive normal contact stress; none in tension), with the weight of the pair's
+    // normal force on the wall, 2 G V_a V_b |e.n|. Its power is not in the energy rate: the
+    // wall at rest does no work, and the kinetic energy friction takes from a goes into a's
+    // internal energy. dva: a's tangential velocity change at the contact, (t* - t_a)/Z_a (the
+    // characteristic of a's side: 0 - w_a for a sticking self image, the wall at rest), added
+    // to the contact velocity of a's velocity gradient (with t*/Z_a instead, the wall layer's
+    // shear stress fed its own contact velocity and a sticking slab blew up in 20 steps)
+    double dva[3];
+    bool fric = false;
+    if (solid && w.mu > 0.0) {
+      const double za = qs[NQS * a + QS_ZS], zb = qs[NQS * b + QS_ZS];
+      if (za > 0.0 && zb > 0.0) {
+        fric = true;
+        double sta[3], stb[3], wa[3], wb[3], ts[3], ws[3];
+        const double *sa = qs + NQS * a + QS_S, *sb = qs + NQS * b + QS_S;
+        // (S n) for n = side along dim: the row dim of S (xx yy zz xy xz yz)
+        static constexpr int IDX[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+        for (int k = 0; k < 3; k++) {
+          const bool t = k != w.dim;
+          sta[k] = t ? w.side * sa[IDX[w.dim][k]] : 0.0;
+          stb[k] = t ? w.side * sb[IDX[w.dim][k]] : 0.0;
+          wa[k] = t ? v[a][k] : 0.0;
+          wb[k] = t ? -v[b][k] : 0.0;
+        }
+        SolidFlux::tangential<3>(sta, stb, wa, wb, za, zb, ts, ws);
+        const double tmax = w.mu * (ps > 0.0 ? ps : 0.0);
+        const double tn = std::sqrt(ts[0] * ts[0] + ts[1] * ts[1] + ts[2] * ts[2]);
+        const double cap = tn > tmax ? tmax / tn : 1.0;
+        const double en = w.dim == 0 ? ex : (w.dim == 1 ? ey : ez);
+        const double wt = 2.0 * G * pk[a][PVOL] * pk[b][PVOL] * std::fabs(en);
+        double ft[3];
+        for (int k = 0; k < 3; k++) {
+          ts[k] *= cap;
+          ft[k] = wt * ts[k];
+          f[a][k] += ft[k];
+          dva[k] = (ts[k] - sta[k]) / za;
+        }
+        if (vflag_either) wall_virial_xyz(a, ft, dx, dy, dz);
+      }
+    }
     // density rate as in eval(): continuity: the images of the own material in the number
     // density and its rate; density riemann: the image's volume and u*; none with summation
     if (!summ && !beyond) {
@@ -239,7 +295,8 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
       const double g2 = 2.0 * G * pk[b][PVOL];
       double *lga = vgrad + NVG * a;
       for (int k = 0; k < 3; k++) {
-        const double vs = us * e3[k] + 0.5 * (v[a][k] - ua * e3[k] + vb[k] - ub * e3[k]);
+        double vs = us * e3[k] + 0.5 * (v[a][k] - ua * e3[k] + vb[k] - ub * e3[k]);
+        if (fric) vs += dva[k];
         for (int l = 0; l < 3; l++) lga[3 * k + l] += g2 * (vs - v[a][k]) * e3[l];
       }
       const double ee[6] = {ex * ex, ey * ey, ez * ez, ex * ey, ex * ez, ey * ez};
