@@ -7,6 +7,8 @@ time of each, at three spacings.
     build/venv/bin/python bench/csph_solids/taylor.py                 # 0.8, 0.57, 0.4 mm (~25 min)
     build/venv/bin/python bench/csph_solids/taylor.py --dx 0.8e-3 --codes csph    # replaces that row
     build/venv/bin/python bench/csph_solids/taylor.py --replot
+    build/venv/bin/python bench/csph_solids/taylor.py --friction 0 0.1 1e6 --dx 0.8e-3 0.57e-3
+                                            # wall friction: results/taylor_friction.md (~15 min)
 
 Writes results/taylor.md and results/taylor.json; the figure (error against loop time, both
 codes) goes to bench/out/csph_solids/taylor.png (not tracked).
@@ -29,8 +31,16 @@ _LINE = re.compile(r"TAYLOR (\w+) final length ([0-9.]+) mm .* diameter ([0-9.]+
                    r"particles (\d+)")
 
 
-def run(code, dx):
+PAIR_LINE = "pair_style      csph wall xlo 0.0\n"
+
+
+def run(code, dx, mu=None):
+    """mu: the CSPH bar onto a wall with Coulomb friction mu (pair_style csph wall xlo 0.0
+    friction mu) instead of the example's frictionless wall"""
     text = (EXAMPLES / "csph_taylor_bar" / f"in.{code}_taylor_bar").read_text()
+    if mu is not None:
+        assert PAIR_LINE in text
+        text = text.replace(PAIR_LINE, PAIR_LINE[:-1] + f" friction {mu:g}\n")
     res = run_lammps(text, cwd=Path(tempfile.mkdtemp(prefix="taylor-")), variables={"dx": dx},
                      timeout=7200)
     if not res.ok:
@@ -40,7 +50,48 @@ def run(code, dx):
     wall, steps, natoms, _, _ = loop_stats(res.stdout)
     L, D = float(m.group(2)), float(m.group(3))
     return dict(code=code, dx_mm=dx * 1e3, particles=natoms, steps=steps, wall=wall, L=L, D=D,
-                err_L=L / L_REF - 1.0, err_D=D / D_REF - 1.0)
+                err_L=L / L_REF - 1.0, err_D=D / D_REF - 1.0, **({} if mu is None else {"mu": mu}))
+
+
+def table_rows(rows, head, lead):
+    """the markdown table of the runs; head, lead(r): the first two cells of the header and rows"""
+    md = [f"| {head} | particles | steps | loop s | length (mm) | error | diameter (mm) | error |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        if "failed" in r:
+            md.append(f"| {lead(r)} | | | | stopped: {r['failed']} | | | |")
+            continue
+        md.append(f"| {lead(r)} | {r['particles']} | {r['steps']} | "
+                  f"{r['wall']:.1f} | {r['L']:.2f} | {100 * r['err_L']:+.1f} % | {r['D']:.2f} | "
+                  f"{100 * r['err_D']:+.1f} % |")
+    return md
+
+
+def friction(dxs, mus, out):
+    """the CSPH bar at each dx and wall friction mu: results/taylor_friction.{json,md} (rows
+    merged with the file as each run ends: two of these may run at once)"""
+    path = out / "taylor_friction.json"
+    for dx in dxs:
+        for mu in mus:
+            r = run("csph", dx, mu)
+            r["mu"] = mu
+            rows = json.loads(path.read_text()) if path.exists() else []
+            rows = [o for o in rows if (round(o["dx_mm"], 3), o["mu"]) != (round(dx * 1e3, 3), mu)]
+            rows.append(r)
+            rows.sort(key=lambda o: (-o["dx_mm"], o["mu"]))
+            path.write_text(json.dumps(rows, indent=1))
+            print(r, flush=True)
+    rows = json.loads(path.read_text())
+    md = ["# Taylor bar (CSPH) onto a wall with Coulomb friction", "",
+          "`build/venv/bin/python bench/csph_solids/taylor.py --friction 0 0.1 1e6 --dx 0.8e-3 "
+          "0.57e-3` (examples/csph_taylor_bar with `pair_style csph wall xlo 0.0 friction mu`; "
+          "serial, loop time of LAMMPS, on a machine shared with other jobs). The reference, "
+          f"Abaqus {L_REF} mm and {D_REF} mm, is for a "
+          "frictionless wall (DynELA's Samples-Impacts), the example's default; mu = 1e6 is the "
+          "sticking limit. Length and diameter as in taylor.md.", ""]
+    md += table_rows(rows, "dx (mm) | mu", lambda r: f"{r['dx_mm']:.2f} | {r['mu']:g}")
+    (out / "taylor_friction.md").write_text("\n".join(md) + "\n")
+    print("\n".join(md))
 
 
 def main():
@@ -48,8 +99,14 @@ def main():
     ap.add_argument("--dx", nargs="+", type=float, default=[0.8e-3, 0.57e-3, 0.4e-3])
     ap.add_argument("--codes", nargs="+", default=["csph", "machdyn"])
     ap.add_argument("--replot", action="store_true", help="tables and figure from taylor.json")
+    ap.add_argument("--friction", nargs="+", type=float, metavar="MU",
+                    help="the CSPH bar onto a wall with these friction coefficients "
+                         "(results/taylor_friction.md)")
     args = ap.parse_args()
     out = HERE / "results"
+    if args.friction:
+        friction(args.dx, args.friction, out)
+        return
     rows = json.loads((out / "taylor.json").read_text()) if (out / "taylor.json").exists() else []
     for dx in ([] if args.replot else args.dx):
         for code in args.codes:
@@ -62,16 +119,8 @@ def main():
     md = ["# Taylor bar: CSPH and MACHDYN", "",
           "`build/venv/bin/python bench/csph_solids/taylor.py` (serial, loop time of LAMMPS; "
           f"reference: Abaqus final length {L_REF} mm, diameter {D_REF} mm). Length = span of the "
-          "particle centres + dx, diameter = twice the largest distance from the axis + dx.", "",
-          "| code | dx (mm) | particles | steps | loop s | length (mm) | error | diameter (mm) | "
-          "error |", "|---|---|---|---|---|---|---|---|---|"]
-    for r in rows:
-        if "failed" in r:
-            md.append(f"| {r['code']} | {r['dx_mm']:.2f} | | | | stopped: {r['failed']} | | | |")
-            continue
-        md.append(f"| {r['code']} | {r['dx_mm']:.2f} | {r['particles']} | {r['steps']} | "
-                  f"{r['wall']:.1f} | {r['L']:.2f} | {100 * r['err_L']:+.1f} % | {r['D']:.2f} | "
-                  f"{100 * r['err_D']:+.1f} % |")
+          "particle centres + dx, diameter = twice the largest distance from the axis + dx.", ""]
+    md += table_rows(rows, "code | dx (mm)", lambda r: f"{r['code']} | {r['dx_mm']:.2f}")
     (out / "taylor.md").write_text("\n".join(md) + "\n")
     print("\n".join(md))
     try:
