@@ -7,8 +7,8 @@ time of each, at three spacings.
     build/venv/bin/python bench/csph_solids/taylor.py                 # 0.8, 0.57, 0.4 mm (~25 min)
     build/venv/bin/python bench/csph_solids/taylor.py --dx 0.8e-3 --codes csph    # replaces that row
     build/venv/bin/python bench/csph_solids/taylor.py --replot
-    build/venv/bin/python bench/csph_solids/taylor.py --friction 0 0.1 1e6 --dx 0.8e-3 0.57e-3
-                                            # wall friction: results/taylor_friction.md (~15 min)
+    build/venv/bin/python bench/csph_solids/taylor.py --friction 0 0.1 1e6 --dx 0.8e-3 0.57e-3 0.4e-3
+                                            # wall friction: results/taylor_friction.md (~1 h)
 
 Writes results/taylor.md and results/taylor.json; the figure (error against loop time, both
 codes) goes to bench/out/csph_solids/taylor.png (not tracked).
@@ -84,7 +84,7 @@ def friction(dxs, mus, out):
     rows = json.loads(path.read_text())
     md = ["# Taylor bar (CSPH) onto a wall with Coulomb friction", "",
           "`build/venv/bin/python bench/csph_solids/taylor.py --friction 0 0.1 1e6 --dx 0.8e-3 "
-          "0.57e-3` (examples/csph_taylor_bar with `pair_style csph wall xlo 0.0 friction mu`; "
+          "0.57e-3 0.4e-3` (examples/csph_taylor_bar with `pair_style csph wall xlo 0.0 friction mu`; "
           "serial, loop time of LAMMPS, on a machine shared with other jobs). The reference, "
           f"Abaqus {L_REF} mm and {D_REF} mm, is for a "
           "frictionless wall (DynELA's Samples-Impacts), the example's default; mu = 1e6 is the "
