@@ -5,8 +5,10 @@ with the brick decomposition and once with comm_style tiled + fix balance 10 1.0
 Measured: comm_style tiled without balancing gives the brick result bit for bit (the same
 sub-domains); with rcb the sub-domains change every 10 steps (imbalance 1.06 before the last
 rebalance, 1.00 after) and the result equals brick to round-off (x, rho, e, P within 1e-14,
-vx 6.5e-13 relative). Against 1 rank both differ by 1.2e-9 in vx at the leftmost free-end
-particle only (the vacuum front amplifies round-off; test_csph_core_walls.py)."""
+vx 6.5e-13 relative with ndensity kernel; with ndensity compressed, the default since, 1.6e-12 in
+x and 1.05e-10 in vx, both at the rightmost free-end particle, 1.1e-13 in rho). Against 1 rank
+both differ by 1.2e-9 in vx at the leftmost free-end particle only (the vacuum front amplifies
+round-off; test_csph_core_walls.py)."""
 import numpy as np
 
 from csph_vd3.cases import strips
@@ -44,5 +46,5 @@ def test_csph_under_comm_tiled_and_fix_balance(tmp_path):
     rel = np.abs(tiled[:, 3:] - brick[:, 3:]).max(axis=0) / np.maximum(
         np.abs(brick[:, 3:]).max(axis=0), 1e-300)
     x, vx, rho, e, p = rel[0], rel[3], rel[6], rel[7], rel[8]
-    assert max(x, rho, e, p) < 1e-12 and vx < 1e-10, rel
+    assert max(x, rho, e, p) < 1e-11 and vx < 1e-9, rel
     assert len(tiled) == len(brick) == 1920
