@@ -49,6 +49,9 @@ METHODS = {  # name: (solver, order, limiter, density)
     # the package default as a user gets it: pair_style csph with no keyword (hllc, order 2, van
     # Leer, the correction, h adaptive 1.6 within [1, 2] x the pair_coeff h), the same pair_coeff h
     "csph-default": None,
+    # the default with the run's kernel for the number density (ndensity kernel, the default
+    # before ndensity compressed): the cost of W_n's sums in the same run
+    "csph-default-ndkernel": None,
 }
 
 
@@ -72,10 +75,11 @@ def gas_input(meth, dim, n, support, steps):
                 f"pair_coeff * * sph/rhosum {support}\npair_coeff * * sph/idealgas 0.75 {support}\n",
                 "fix integrate all sph\n"]
     else:
-        if meth == "csph-default":
+        if meth in ("csph-default", "csph-default-ndkernel"):
             # at rest h_i = max(1.6, support/2) spacings: with support 4 the kernel's support is
             # LAMMPS SPH's, and the neighbour list reaches 2 hmax h = 2 support (8x the pairs in 3-D)
-            hub, style, extra = "", "", ["neigh_modify one 20000 page 400000\n"]
+            hub, extra = "", ["neigh_modify one 20000 page 400000\n"]
+            style = " ndensity kernel" if meth == "csph-default-ndkernel" else ""
         else:
             solver, order, lim, dens = METHODS[meth]
             hub, extra = f" density {dens}", []
