@@ -119,8 +119,9 @@ class PairCSPH : public Pair {
   int nrate_comm;    // the first slots reverse-communicated: RATE_DC only with correction kernel
   // continuity: where the sums of W_n make a particle's density (pair_style csph ndensity):
   // NDENS_KERNEL nowhere (the run's kernel everywhere), NDENS_COMPRESSED where the particle is
-  // compressed (h adaptive at or below its value at rest, h_i <= h_type; not with h fixed, not
-  // at a material interface, not for solids: these keep the rate of the run's kernel)
+  // compressed (h adaptive at or below its value at rest, h_i <= h_type NDENS_AT_REST; not
+  // with h fixed, not at a material interface, not for solids: these keep the rate of the
+  // run's kernel)
   enum { NDENS_KERNEL = 0, NDENS_COMPRESSED = 1 };
   // h_i <= h_type * NDENS_AT_REST is compressed or at rest: a relative margin far above the
   // round-off of h (~1e-15 per step) and far below a compression that matters

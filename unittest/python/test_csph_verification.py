@@ -126,14 +126,15 @@ def test_noh_planar_plateau_of_the_default_follows_the_positions(tmp_path):
         assert "fix hub all csph cfl 0.3 " in text
         text = text.replace("fix hub all csph cfl 0.3 ", f"fix hub all csph cfl {cfl} ")
         res, folder, _ = run_input(text, cwd=tmp_path / f"cfl{cfl}")
-        st = meth.state(read_dump(folder / "final.dump"), mats)
+        dump = read_dump(folder / "final.dump")
+        st = meth.state(dump, mats)
         core = (np.abs(st["x"]) > 0.05) & (np.abs(st["x"]) < 0.15)
         plateau[cfl] = float(st["rho"][core].mean())
         # the density of the positions: 4 rows dx = 0.01 apart across, so a row's particles
         # at mean spacing s along x are a density of dx / s whatever rho says (the spacing, not
         # the count in the bands: a shift of a fraction of a spacing changes the count by one
         # per row and band, 2.5 %)
-        x, y = np.asarray(st["x"]), np.round(np.asarray(read_dump(folder / "final.dump")["y"]), 4)
+        x, y = np.asarray(st["x"]), np.round(np.asarray(dump["y"]), 4)
         spacing = []
         for side in (1.0, -1.0):
             band = (side * x > 0.05) & (side * x < 0.15)
