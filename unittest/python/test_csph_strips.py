@@ -12,6 +12,7 @@ the next coarser level's error, so that losing a level of accuracy fails):
 * Sod, L1(rho) particle-weighted 0.0134 / 0.0080 at 100 / 200 per unit (correction none 0.0170 /
   0.0124; LAMMPS SPH with its cut-off of 4 spacings on the same particles: 0.0129 / 0.0103);
   on the hexagonal lattice 0.0072 at 200 (correction none 0.0085)."""
+import pytest
 import numpy as np
 
 from csph_vd3.cases import smooth, strips
@@ -175,3 +176,25 @@ def test_plateau_bias_lattice_model_gives_the_documented_kernel_sums():
     for lat in ("sq", "hex", "sc", "fcc"):
         assert abs(pb.lattice_error("wendland/c2", lat, 1.0, 2.5)) < abs(
             pb.lattice_error("wendland/c2", lat, 1.0, 1.6)) < 0.005, lat
+
+
+@pytest.mark.long
+def test_thin_layer_wn_scatter_is_the_mismatch_of_density_and_flux_kernels():
+    """bench/csph_verification/thin_layer.py (doc/csph_method.rst, "What the kernel sum
+    leaves"): behind tin-air's air shock at 200 per mm the density of the default (W_n density,
+    W_C2 fluxes) scatters from particle to particle at least 5 times more than with one kernel
+    for both (ndensity kernel: W_C2; kernel wendland/c4: W_C4), measured 0.071 against 0.0069 and
+    0.0034, while the pressure's scatter stays within a factor 2 of W_C2's (0.016 / 0.011)."""
+    import importlib.util
+    from pathlib import Path
+    from csph_vd3.cases import stiff
+    path = Path(__file__).resolve().parents[2] / "bench/csph_verification/thin_layer.py"
+    spec = importlib.util.spec_from_file_location("thin_layer", path)
+    tl = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tl)
+    r = {extra: tl.layer(stiff.run("tin_air", tl.Variant(extra), 200))
+         for extra in ("", "ndensity kernel", "kernel wendland/c4")}
+    wn, c2, c4 = r[""], r["ndensity kernel"], r["kernel wendland/c4"]
+    assert wn["rho_scatter"] > 5.0 * max(c2["rho_scatter"], c4["rho_scatter"]), r
+    assert wn["p_scatter"] < 2.0 * c2["p_scatter"], r
+    assert wn["rho_max"] > 7.0 > max(c2["rho_max"], c4["rho_max"]), r
