@@ -12,8 +12,8 @@ the next coarser level's error, so that losing a level of accuracy fails):
 * Sod, L1(rho) particle-weighted 0.0134 / 0.0080 at 100 / 200 per unit (correction none 0.0170 /
   0.0124; LAMMPS SPH with its cut-off of 4 spacings on the same particles: 0.0129 / 0.0103);
   on the hexagonal lattice 0.0072 at 200 (correction none 0.0085)."""
-import pytest
 import numpy as np
+import pytest
 
 from csph_vd3.cases import smooth, strips
 
