@@ -289,6 +289,7 @@ void PairCSPH::init_style()
   // wall forces are not pairwise: f.r over the atoms would depend on the origin and on which
   // periodic image took them, so with walls the virial is always tallied per interaction
   if (!walls.empty()) no_virial_fdotr_compute = 1;
+  build_mirrors();
   for (const auto &w : walls)
     if (w.mu > 0.0 && modify->get_fix_by_style("^csph/strength$").empty() && comm->me == 0)
       error->warning(FLERR, "Pair csph wall friction acts on solid particles (fix csph/strength) "

@@ -273,8 +273,21 @@ class PairCSPH : public Pair {
     double mu = 0.0;    // Coulomb friction coefficient of a solid's contact (0: free slip)
   };
   std::vector<Wall> walls;
+  // the mirror images the walls give, chosen at init (build_mirrors): one per wall (the
+  // reflection in it), one per edge (two walls on different axes: reflected in both) and one
+  // per corner (three walls on three axes); the single walls first, in the order given
+  struct Mirror {
+    int n;                  // 1, 2 or 3 walls
+    int dim[3], side[3];    // theirs (Wall)
+    double coord[3];
+    int mask;               // bit d: reflected along axis d
+    int fric;               // the one wall of these (0..n-1) with friction, or -1 (none, or more)
+    double mu;              // its friction coefficient
+  };
+  std::vector<Mirror> mirrors;
+  void build_mirrors();
   template <int SOLVER, int KERNEL> void wall_terms();
-  template <class Visit> void each_wall_pair(Visit visit) const;    // (i, j, wall), j = i first
+  template <class Visit> void each_wall_pair(Visit visit) const;    // (i, j, mirror), j = i first
   template <int KERNEL> void wall_density();    // mirror images in the summation density
   void wall_virial(int a, double fr, double dx, double dy, double dz);
   void wall_virial_xyz(int a, const double *fa, double dx, double dy, double dz);

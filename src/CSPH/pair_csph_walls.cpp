@@ -31,6 +31,52 @@ using namespace LAMMPS_NS::CSPH;
    once; j = i gives the self image.
 ------------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   the images, chosen at init: each wall's, and where walls on different axes meet, the image
+   across their edge (reflected in both) and across their corner (in all three), so that the
+   flow at an edge or a corner is the mirror-symmetric continuation of the scene, as at a
+   wall. The composed reflection M is diagonal with M^2 = 1, like a single one: a pair's two
+   problems (a, M b) and (b, M a) are still mirror images (u* of one is -u* of the other), so
+   their energies cancel and the momentum they give is along the reflected axes alone. Walls
+   on one axis (xlo and xhi) give no double image: it would be two channel widths away, out
+   of range unless the channel is narrower than the cut-off.
+------------------------------------------------------------------------- */
+
+void PairCSPH::build_mirrors()
+{
+  mirrors.clear();
+  const int nw = walls.size();
+  auto add = [&](std::initializer_list<int> ws) {
+    Mirror m{};
+    int nf = 0;
+    for (int w : ws) {
+      const Wall &wl = walls[w];
+      if (m.mask & (1 << wl.dim)) return;    // two walls on one axis: no image
+      m.dim[m.n] = wl.dim;
+      m.side[m.n] = wl.side;
+      m.coord[m.n] = wl.coord;
+      m.mask |= 1 << wl.dim;
+      if (wl.mu > 0.0) {
+        nf++;
+        m.fric = m.n;
+        m.mu = wl.mu;
+      }
+      m.n++;
+    }
+    // friction: an edge or corner image is the image across the one wall with friction of the
+    // particle mirrored in the others (symmetry planes, free slip); where two walls with
+    // friction meet, their edge is no mirror-symmetric continuation and its image is free slip
+    if (nf != 1) m.fric = -1, m.mu = 0.0;
+    mirrors.push_back(m);
+  };
+  for (int a = 0; a < nw; a++) add({a});
+  for (int a = 0; a < nw; a++)
+    for (int b = a + 1; b < nw; b++) add({a, b});
+  for (int a = 0; a < nw; a++)
+    for (int b = a + 1; b < nw; b++)
+      for (int c = b + 1; c < nw; c++) add({a, b, c});
+}
+
 PairCSPH::WallLoop PairCSPH::select_wall_loop() const
 {
 #define CSPH_WE(S, K) &PairCSPH::wall_terms<S, K>
@@ -74,25 +120,33 @@ void PairCSPH::wall_virial(int a, double fr, double dx, double dy, double dz)
 }
 
 /* ----------------------------------------------------------------------
-   every particle i of the list within the cut-off of a wall with itself (j = i), then its
-   neighbours j whose mirror image can be in range (image distance >= d_i + d_j)
+   every particle i of the list within the cut-off of a mirror's walls with itself (j = i),
+   then its neighbours j whose image can be in range (image distance >= d_i + d_j along each
+   reflected axis)
 ------------------------------------------------------------------------- */
 
 template <class Visit> void PairCSPH::each_wall_pair(Visit visit) const
 {
   double **x = atom->x;
-  for (const auto &w : walls) {
-    const double reach = cutforce;
+  const double reach = cutforce;
+  for (const auto &m : mirrors) {
     for (int ii = 0; ii < list->inum; ii++) {
       const int i = list->ilist[ii];
-      const double di = -w.side * (x[i][w.dim] - w.coord);    // > 0 on the fluid side
-      if (di >= reach) continue;
-      visit(i, i, w);
+      double di[3];    // > 0 on the fluid side
+      bool near = true;
+      for (int k = 0; k < m.n; k++) {
+        di[k] = -m.side[k] * (x[i][m.dim[k]] - m.coord[k]);
+        near = near && di[k] < reach;
+      }
+      if (!near) continue;
+      visit(i, i, m);
       const int *jlist = list->firstneigh[i];
       for (int jj = 0; jj < list->numneigh[i]; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
-        const double dj = -w.side * (x[j][w.dim] - w.coord);
-        if (di + dj < reach) visit(i, j, w);
+        bool in = true;
+        for (int k = 0; k < m.n && in; k++)
+          in = di[k] - m.side[k] * (x[j][m.dim[k]] - m.coord[k]) < reach;
+        if (in) visit(i, j, m);
       }
     }
   }
@@ -114,22 +168,22 @@ template <int KERNEL> void PairCSPH::wall_density()
   const int nlocal = atom->nlocal;
   const int newton = force->newton_pair;
   double *rho = hub->rho_eval();
-  auto w_image = [&](int a, int b, const Wall &w) {
+  auto w_image = [&](int a, int b, const Mirror &m) {
     const int ta = type[a], tb = type[b];
     double d[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
-    d[w.dim] = 2.0 * w.coord - x[b][w.dim] - x[a][w.dim];
+    for (int k = 0; k < m.n; k++) d[m.dim[k]] = 2.0 * m.coord[k] - x[b][m.dim[k]] - x[a][m.dim[k]];
     const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     if (rsq >= cutsq[ta][tb]) return 0.0;
     return wnorm[ta][tb] * Kernel<KERNEL>::f(std::sqrt(rsq) * hinv[ta][tb]);
   };
-  each_wall_pair([&](int i, int j, const Wall &w) {
+  each_wall_pair([&](int i, int j, const Mirror &m) {
     const double mi = rmass ? rmass[i] : mass[type[i]];
     if (j == i) {
-      rho[i] += mi * w_image(i, i, w);
+      rho[i] += mi * w_image(i, i, m);
       return;
     }
     // |x_i - x_j'| = |x_j - x_i'|: one kernel value for both
-    const double wij = w_image(i, j, w);
+    const double wij = w_image(i, j, m);
     rho[i] += (rmass ? rmass[j] : mass[type[j]]) * wij;
     if (newton || j < nlocal) rho[j] += mi * wij;
   });
@@ -154,25 +208,36 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
   const bool solid = hub->strength();
   double **drift = (!summ && !dri) ? hub->drift() : nullptr;
 
-  // solids: e.S.e of a particle's stress (qs, pack_solid), mirrored in the wall (the
-  // components with one index along the normal change sign) for an image
-  auto normal_stress = [&](int a, double ex, double ey, double ez, int mirror) {
-    const double *q = qs + NQS * a;
-    double sxy = q[3], sxz = q[4], syz = q[5];
-    if (mirror == 0) sxy = -sxy, sxz = -sxz;
-    if (mirror == 1) sxy = -sxy, syz = -syz;
-    if (mirror == 2) sxz = -sxz, syz = -syz;
+  // solids: a particle's stress S (qs, pack_solid) mirrored in the planes of mask (bit d:
+  // reflected along d): M S M with M = diag(+-1), so a shear component S_kl changes sign when
+  // exactly one of k, l is reflected (an edge xy: S_xz, S_yz; a corner: none)
+  auto mirrored_stress = [&](int a, int mask, double *sm) {
+    const double *q = qs + NQS * a + QS_S;
+    static constexpr int PAIR[3][2] = {{0, 1}, {0, 2}, {1, 2}};    // xy xz yz
+    for (int k = 0; k < 3; k++) sm[k] = q[k];
+    for (int k = 0; k < 3; k++) {
+      const bool flip = ((mask >> PAIR[k][0]) ^ (mask >> PAIR[k][1])) & 1;
+      sm[3 + k] = flip ? -q[3 + k] : q[3 + k];
+    }
+  };
+  // e.S.e of a particle's stress, mirrored by mask for an image
+  auto normal_stress = [&](int a, double ex, double ey, double ez, int mask) {
+    double q[6];
+    mirrored_stress(a, mask, q);
     return q[0] * ex * ex + q[1] * ey * ey + q[2] * ez * ez +
-        2.0 * (sxy * ex * ey + sxz * ex * ez + syz * ey * ez);
+        2.0 * (q[3] * ex * ey + q[4] * ex * ez + q[5] * ey * ez);
   };
 
-  // one mirror problem: particle a (gets the terms) and the image of b
-  auto image = [&](int a, int b, const Wall &w) {
+  // one mirror problem: particle a (gets the terms) and the image of b (reflected in the
+  // mirror's walls: one, an edge's two or a corner's three)
+  auto image = [&](int a, int b, const Mirror &m) {
     const int ta = type[a], tb = type[b];
     double xb[3] = {x[b][0], x[b][1], x[b][2]};
     double vb[3] = {v[b][0], v[b][1], v[b][2]};
-    xb[w.dim] = 2.0 * w.coord - xb[w.dim];
-    vb[w.dim] = -vb[w.dim];
+    for (int k = 0; k < m.n; k++) {
+      xb[m.dim[k]] = 2.0 * m.coord[k] - xb[m.dim[k]];
+      vb[m.dim[k]] = -vb[m.dim[k]];
+    }
     double dx = xb[0] - x[a][0], dy = xb[1] - x[a][1], dz = xb[2] - x[a][2];
     const double rsq = dx * dx + dy * dy + dz * dz;
     if (rsq >= cutsq[ta][tb] || rsq == 0.0) return;
@@ -183,9 +248,17 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
     // side (e along the wall's outward normal): moving further out is then an approach to the
     // wall, which pushes it back, and the wall never pulls it (P* >= 0); its density is left
     // to its real neighbours (the image of a particle beyond the plane is not a neighbour in
-    // the continuity sum: it moved its density with every crossing)
-    const bool beyond = a == b && -w.side * (x[a][w.dim] - w.coord) < 0.0;
-    if (beyond) dx = -dx, dy = -dy, dz = -dz;
+    // the continuity sum: it moved its density with every crossing). An edge or corner image:
+    // reflected to the fluid side of each of its planes that the particle is beyond
+    bool beyond = false;
+    if (a == b) {
+      double *d3[3] = {&dx, &dy, &dz};
+      for (int k = 0; k < m.n; k++)
+        if (-m.side[k] * (x[a][m.dim[k]] - m.coord[k]) < 0.0) {
+          beyond = true;
+          *d3[m.dim[k]] = -*d3[m.dim[k]];
+        }
+    }
     double hi, gn;
     if (hvar) {
       if (!pair_kernel<1>(a, b, ta, tb, rsq, hi, gn)) return;
@@ -201,8 +274,8 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
     // (free slip)
     double pa = p[a], pb = p[b];
     if (solid) {
-      pa -= normal_stress(a, ex, ey, ez, -1);
-      pb -= normal_stress(b, ex, ey, ez, w.dim);
+      pa -= normal_stress(a, ex, ey, ez, 0);
+      pb -= normal_stress(b, ex, ey, ez, m.mask);
     }
     const State L{rho[a], ua, pa, c[a]}, R{rho[b], ub, pb, c[b]};
     double ps, us;
@@ -225,29 +298,36 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
     // internal energy. dva: a's tangential velocity change at the contact, (t* - t_a)/Z_a (the
     // characteristic of a's side: 0 - w_a for a sticking self image, the wall at rest), added
     // to the contact velocity of a's velocity gradient (with t*/Z_a instead, the wall layer's
-    // shear stress fed its own contact velocity and a sticking slab blew up in 20 steps)
+    // shear stress fed its own contact velocity and a sticking slab blew up in 20 steps).
+    // An edge or corner image with one wall with friction (build_mirrors): the image across
+    // that wall of b mirrored in the others (symmetry planes): its stress and velocity
+    // mirrored in them
     double dva[3];
     bool fric = false;
-    if (solid && w.mu > 0.0) {
+    if (solid && m.fric >= 0) {
       const double za = qs[NQS * a + QS_ZS], zb = qs[NQS * b + QS_ZS];
       if (za > 0.0 && zb > 0.0) {
         fric = true;
-        double sta[3], stb[3], wa[3], wb[3], ts[3], ws[3];
-        const double *sa = qs + NQS * a + QS_S, *sb = qs + NQS * b + QS_S;
-        // (S n) for n = side along dim: the row dim of S (xx yy zz xy xz yz)
+        const int wd = m.dim[m.fric], wside = m.side[m.fric];
+        double sta[3], stb[3], wa[3], wb[3], ts[3], ws[3], sb[6];
+        const double *sa = qs + NQS * a + QS_S;
+        mirrored_stress(b, m.mask & ~(1 << wd), sb);
+        // (S n) for n = side along wd: the row wd of S (xx yy zz xy xz yz); vb is v_b
+        // reflected in the mirror's planes, so its components along wd's plane are those of
+        // v_b reflected in the others
         static constexpr int IDX[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
         for (int k = 0; k < 3; k++) {
-          const bool t = k != w.dim;
-          sta[k] = t ? w.side * sa[IDX[w.dim][k]] : 0.0;
-          stb[k] = t ? w.side * sb[IDX[w.dim][k]] : 0.0;
+          const bool t = k != wd;
+          sta[k] = t ? wside * sa[IDX[wd][k]] : 0.0;
+          stb[k] = t ? wside * sb[IDX[wd][k]] : 0.0;
           wa[k] = t ? v[a][k] : 0.0;
-          wb[k] = t ? -v[b][k] : 0.0;
+          wb[k] = t ? -vb[k] : 0.0;
         }
         SolidFlux::tangential<3>(sta, stb, wa, wb, za, zb, ts, ws);
-        const double tmax = w.mu * (ps > 0.0 ? ps : 0.0);
+        const double tmax = m.mu * (ps > 0.0 ? ps : 0.0);
         const double tn = std::sqrt(ts[0] * ts[0] + ts[1] * ts[1] + ts[2] * ts[2]);
         const double cap = tn > tmax ? tmax / tn : 1.0;
-        const double en = w.dim == 0 ? ex : (w.dim == 1 ? ey : ez);
+        const double en = wd == 0 ? ex : (wd == 1 ? ey : ez);
         const double wt = 2.0 * G * pk[a][PVOL] * pk[b][PVOL] * std::fabs(en);
         double ft[3];
         for (int k = 0; k < 3; k++) {
@@ -270,7 +350,10 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
           // the image's part of the sum's change over the drift (eval(): gather)
           double o[3];
           for (int k = 0; k < 3; k++) o[k] = (x[b][k] - drift[b][k]) - (x[a][k] - drift[a][k]);
-          o[w.dim] = (2.0 * w.coord - (x[b][w.dim] - drift[b][w.dim])) - (x[a][w.dim] - drift[a][w.dim]);
+          for (int k = 0; k < m.n; k++) {
+            const int dk = m.dim[k];
+            o[dk] = (2.0 * m.coord[k] - (x[b][dk] - drift[b][dk])) - (x[a][dk] - drift[a][dk]);
+          }
           const double qo = std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) * hi;
           dnk[a] += wk - (qo < KERNEL_SUPPORT ? gn / hi * Kernel<KERNEL>::f(qo) : 0.0);
           // and the C4 parts of the number-density kernel W_n (ndensity compressed, wendland/c2)
@@ -305,9 +388,9 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
     if (std::fabs(ua - ub) > vsig[a]) vsig[a] = std::fabs(ua - ub);
   };
 
-  each_wall_pair([&](int i, int j, const Wall &w) {
-    image(i, j, w);
-    if (j != i && (newton || j < nlocal)) image(j, i, w);
+  each_wall_pair([&](int i, int j, const Mirror &m) {
+    image(i, j, m);
+    if (j != i && (newton || j < nlocal)) image(j, i, m);
   });
 }
 
