@@ -14,7 +14,8 @@ Usage:
   build/venv/bin/python bench/csph_verification/run.py --cases sod 123 --methods lammps-sph
   build/venv/bin/python bench/csph_verification/run.py --replot             # figures from all.json
   build/venv/bin/python bench/csph_verification/run.py --cases sedov_3d --methods csph-default lammps-sph --merge --budget 3600
-(the 3-D Sedov cases run only when named, ~20 min for the cube)
+  build/venv/bin/python bench/csph_verification/run.py --cases sedov_3d_octant --methods csph-default --res 16 24 32 --merge
+(the 3-D Sedov cases run only when named, ~20 min for the cube; --res: other resolutions)
 """
 import argparse
 import json
@@ -65,7 +66,7 @@ CSPH_ONLY = {"noh_planar", "noh_cyl", "tin_wall", "tin_air", "sedov_53", "sedov_
 IDEAL_GAS_ONLY = {"tin_wall", "tin_air"}
 
 
-def measure(cases, methods, out, budget):
+def measure(cases, methods, out, budget, resolutions=None):
     rows = []
     t_start = time.time()
     profiles = {}
@@ -75,7 +76,7 @@ def measure(cases, methods, out, budget):
                 continue
             if "-exact" in meth and case in IDEAL_GAS_ONLY:
                 continue
-            for res in RESOLUTIONS[case]:
+            for res in resolutions or RESOLUTIONS[case]:
                 if time.time() - t_start > budget:
                     print(f"[bench] time budget {budget:.0f} s spent; stopping", flush=True)
                     return rows, profiles
@@ -199,6 +200,8 @@ def main():
     ap.add_argument("--budget", type=float, default=1200.0, help="stop after this many seconds")
     ap.add_argument("--replot", action="store_true")
     ap.add_argument("--merge", action="store_true", help="add to an existing all.json")
+    ap.add_argument("--res", nargs="*", type=int,
+                    help="these resolutions (per unit) instead of each case's own list")
     a = ap.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -209,7 +212,7 @@ def main():
     if a.replot:
         rows = old
     else:
-        rows, profiles = measure(a.cases, a.methods, out, a.budget)
+        rows, profiles = measure(a.cases, a.methods, out, a.budget, a.res)
         if a.merge:
             done = {(r["case"], r["method"]) for r in rows}
             rows = [r for r in old if (r["case"], r["method"]) not in done] + rows

@@ -215,9 +215,10 @@ class _NoWalls(CSPHDefault):
 
 def test_sedov_3d_octant_mirror_walls(tmp_path):
     """Sedov 3-D in the octant [0, 1]^3 with pair csph wall xlo/ylo/zlo (E/8 deposited), default
-    setting, 12/unit (1728 particles, ~5 s): the front is 2.0 % ahead of the exact radius; with
-    the walls left out the hot gas leaves through the faces and the front is 26 % short.
-    Bound 6 %."""
+    setting, 12/unit (1728 particles, ~5 s): the front is 2.4 % ahead of the exact radius (the
+    periodic cube at 12/unit: 5.0 % ahead; 1.1 % short before the walls had images across their
+    edges and corner); with the walls left out the hot gas leaves through the faces and the
+    front is 26 % short. Bound 6 %."""
     m = run_case("sedov_3d_octant", "csph-default", 12, cwd=tmp_path)
     _physical(m)
     assert m.l1["R"] < 0.06, m.extra

@@ -5,6 +5,7 @@ dump, and the translation of the dump back to (x, v, rho, p, e).
 Names:  "lammps-sph"                       LAMMPS's SPH package (pair sph/rhosum + sph/idealgas,
                                            fix sph; gamma = 1.4 is hard-coded there)
         "csph-default"                     our CSPH at the package default (pair_style csph alone)
+        "csph-default-o1"                  the default at order 1 (pair_style csph order 1)
         "csph-o<1|2>-<solver>[-<limiter>][-cont|-hadapt]"  our CSPH (fix csph, pair csph), e.g.
                                            csph-o1-acoustic, csph-o2-hllc-vanleer: summation
                                            density; -cont: continuity density; -riemann:
@@ -203,12 +204,27 @@ class CSPHDefault(CSPH):
                 f"neighbor {float(0.5 * dx)!r} bin\nneigh_modify every 1 delay 0 check yes\n")
 
 
+class CSPHDefaultOrder1(CSPHDefault):
+    """The default setting at order 1 (`pair_style csph order 1`), the order of the walls'
+    mirror images: a case with walls is then its mirrored scene (sedov_3d_octant = sedov_3d)."""
+
+    def __init__(self):
+        super().__init__()
+        self.order, self.name = 1, "csph-default-o1"
+
+    def physics(self, dx, support, dim, walls=()):
+        return super().physics(dx, support, dim, walls).replace("pair_style csph",
+                                                                "pair_style csph order 1", 1)
+
+
 def method(name: str) -> Method:
     """Method object from its name (see module doc)."""
     if name == "lammps-sph":
         return LammpsSPH()
     if name == "csph-default":
         return CSPHDefault()
+    if name == "csph-default-o1":
+        return CSPHDefaultOrder1()
     parts = name.split("-")
     hadapt, density = None, "summation"
     if parts[-1] == "hadapt":  # per-particle smoothing length, h_i = 1.6 (m_i/rho_i)^(1/d)
