@@ -61,8 +61,12 @@ PairCSPH::PairCSPH(LAMMPS *lmp) :
   solver = HLLC;
   order = 2;
   limiter = VANLEER;
-  comm_forward = 18;
-  comm_reverse = 18;
+  // the most values per atom a forward or reverse communication sends: the gradient pass's
+  // ngrad, 24 at most (3-D, grad rho, correction kernel: 12 slopes and 2 x 6 of the moment
+  // matrix); the velocity gradient NVG = 15, the rates 10. LAMMPS sizes its buffers by these:
+  // with 18 the 3-D default (ngrad 24) overflowed them on 2 ranks once the ghosts were many
+  // (a free 6^3 gas on 2 ranks: heap corruption at step 16)
+  comm_forward = comm_reverse = ngrad_of(true, true, true) > NVG ? ngrad_of(true, true, true) : NVG;
   // the place of the pair fracture rule's fix NEIGH_HISTORY in the fix list (init_style); a
   // fix DUMMY does nothing in a run without the rule
   id_history = "NEIGH_HISTORY_CSPH" + std::to_string(instance_me);

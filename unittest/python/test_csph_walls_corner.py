@@ -165,10 +165,13 @@ def test_corner_energy_and_momentum(run, tmp_path, dim, walls, material, frictio
 
 
 def test_corner_ranks(run, tmp_path):
-    """the 3-D corner on 2 ranks, and with newton off, equals 1 rank to round-off"""
-    _, s1, ref = scene(run, tmp_path / "np1", 3, False, pair="order 1")
+    """the 3-D corner at the default order 2 on 2 ranks, and with newton off, equals 1 rank to
+    round-off. (Before pair csph's comm sizes covered the 3-D default's 24 gradient values per
+    atom, 2 ranks of this scene overflowed LAMMPS's comm buffers: a non-physical state or heap
+    corruption at step 15, with or without walls.)"""
+    _, s1, ref = scene(run, tmp_path / "np1", 3, False, pair="order 2")
     for nprocs, newton in ((2, "on"), (1, "off")):
-        _, s, e = scene(run, tmp_path / f"np{nprocs}{newton}", 3, False, pair="order 1",
+        _, s, e = scene(run, tmp_path / f"np{nprocs}{newton}", 3, False, pair="order 2",
                         nprocs=nprocs, newton=newton)
         e = e[twins(s1, s, GAS["dx"])]
         np.testing.assert_allclose(e[:, 1:4], ref[:, 1:4], rtol=0, atol=1e-12)
