@@ -61,8 +61,12 @@ PairCSPH::PairCSPH(LAMMPS *lmp) :
   solver = HLLC;
   order = 2;
   limiter = VANLEER;
-  comm_forward = 18;
-  comm_reverse = 18;
+  // the most values per atom a forward or reverse communication sends: the gradient pass's
+  // ngrad, 24 at most (3-D, grad rho, correction kernel: 12 slopes and 2 x 6 of the moment
+  // matrix); the velocity gradient NVG = 15, the rates 10. LAMMPS sizes its buffers by these:
+  // with 18 the 3-D default (ngrad 24) overflowed them on 2 ranks once the ghosts were many
+  // (a free 6^3 gas on 2 ranks: heap corruption at step 16)
+  comm_forward = comm_reverse = ngrad_of(true, true, true) > NVG ? ngrad_of(true, true, true) : NVG;
   // the place of the pair fracture rule's fix NEIGH_HISTORY in the fix list (init_style); a
   // fix DUMMY does nothing in a run without the rule
   id_history = "NEIGH_HISTORY_CSPH" + std::to_string(instance_me);
@@ -289,6 +293,7 @@ void PairCSPH::init_style()
   // wall forces are not pairwise: f.r over the atoms would depend on the origin and on which
   // periodic image took them, so with walls the virial is always tallied per interaction
   if (!walls.empty()) no_virial_fdotr_compute = 1;
+  build_mirrors();
   for (const auto &w : walls)
     if (w.mu > 0.0 && modify->get_fix_by_style("^csph/strength$").empty() && comm->me == 0)
       error->warning(FLERR, "Pair csph wall friction acts on solid particles (fix csph/strength) "
