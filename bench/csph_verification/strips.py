@@ -83,9 +83,10 @@ def main():
                 try:
                     base, opts = VARIANTS.get(meth, (meth, ""))
                     if case == "simple_wave":
-                        if args.lattice != "sq" or args.dim != 2:
-                            continue    # the wave's particles are placed by its own rule
-                        m = smooth.run(base, res, rows=args.rows, options=opts)
+                        if args.dim != 2:
+                            continue    # the wave is a 2-D strip (square or hexagonal rows)
+                        m = smooth.run(base, res, rows=args.rows, options=opts,
+                                       lattice=args.lattice)
                     else:
                         m = strips.run(case, base, res, rows=args.rows, lattice=args.lattice,
                                        options=opts, dim=args.dim)
@@ -110,7 +111,7 @@ def main():
              "serial, one run of the table" + (f"; the rows of {', '.join(args.reuse_methods)} "
                                                f"from {Path(args.reuse).name}, an earlier run"
                                                if args.reuse else "") + ").", ""]
-    # a case none of whose rows ran (the simple wave on the hexagonal lattice) gets no section
+    # a case none of whose rows ran (the simple wave of a 3-D slab) gets no section
     cases = [c for c in args.cases if any(r["case"] == c for r in rows)]
     for case in cases:
         lines += [f"## {case}", "",

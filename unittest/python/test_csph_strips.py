@@ -120,6 +120,41 @@ def test_simple_wave_converges_below_lammps_sph(tmp_path):
         fine.l1, theirs.l1)
 
 
+def test_simple_wave_hexagonal_rows_are_a_periodic_hexagonal_lattice():
+    """cases/smooth.positions(lattice='hex'): equal areas (mean density 1), n columns with n
+    the integer nearest res (sqrt(3)/2)^(1/2), every second row shifted by half a column in the
+    mass coordinate, the rows sqrt(3)/2 of the column spacing apart to within 1/n; an odd
+    number of rows is refused."""
+    res, rows = 200, 10
+    x, y, dy = smooth.positions(res, rows, lattice="hex")
+    n = int(round(res * np.sqrt(0.5 * np.sqrt(3.0))))
+    assert len(x) == n * rows and abs(n * rows / (rows * dy) - res ** 2) < 1e-9 * res ** 2
+    assert abs(dy * n / (np.sqrt(3.0) / 2.0) - 1.0) < 1.0 / n, (dy, n)
+    assert np.all((x >= 0.0) & (x < 1.0))
+    # the mass coordinate of each row: uniform, odd rows half a column on
+    a = smooth.AMPLITUDE
+    for k in (0, 1):
+        xr = np.sort(x[k * n:(k + 1) * n])
+        xi = np.sort(np.mod(xr - a * (np.cos(2.0 * np.pi * xr) - 1.0) / (2.0 * np.pi), 1.0))
+        want = np.sort(np.mod((np.arange(n) + 0.5 + 0.5 * k) / n, 1.0))
+        assert np.allclose(xi, want, atol=1e-12), k
+    with pytest.raises(ValueError, match="even"):
+        smooth.positions(res, 9, lattice="hex")
+
+
+def test_simple_wave_converges_on_the_hexagonal_lattice(tmp_path):
+    """The simple wave on hexagonal rows (strips.py --lattice hex --cases simple_wave):
+    L1(rho) 4.34e-4 / 1.43e-4 at 100 / 200 per unit (order 1.60; 5.26e-5 / 2.03e-5 at 400 /
+    800, orders 1.45 and 1.38), below LAMMPS SPH's 5.0e-3 at 100 on the same particles."""
+    coarse = smooth.run("csph", 100, lattice="hex", cwd=tmp_path / "c100")
+    fine = smooth.run("csph", 200, lattice="hex", cwd=tmp_path / "c200")
+    assert fine.extra["lattice"] == "hex" and fine.particles == 10 * 186, fine.particles
+    assert fine.l1["rho"] < coarse.l1["rho"] / 2 ** 1.4, (coarse.l1, fine.l1)
+    assert fine.l1["u"] < coarse.l1["u"] / 2 ** 1.2, (coarse.l1, fine.l1)
+    theirs = smooth.run("lammps-sph", 100, lattice="hex", cwd=tmp_path / "l100")
+    assert coarse.l1["rho"] < theirs.l1["rho"] / 10, (coarse.l1, theirs.l1)
+
+
 def test_sod_as_a_3d_slab_converges(tmp_path):
     """The 3-D form of the strips (dim 3: 4 x 4 aligned rows, simple cubic, periodic in y and z;
     bench/csph_verification/strips.py --dim 3): Sod at 25 / 50 per unit, L1(rho) volume-weighted

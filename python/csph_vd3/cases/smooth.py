@@ -10,8 +10,8 @@ Initial state on x in [0, 1) (periodic), uniform entropy p = rho^gamma (rho0 = p
 carries information). The solution keeps every value on its characteristic: a state f0(xi)
 sits at x = xi + (u0(xi) + c0(xi)) t until the characteristics cross, at
 t_s = 1 / max(-d(u + c)/dxi) = 1 / ((gamma + 1)/2 c0 2 pi a) (1.12 for a = 0.1); the run ends at
-t = 0.5.  The particles have equal masses; their x positions put the lattice's rows at the
-density: the mass coordinate of x, x - a (cos 2 pi x - 1) / (2 pi), is uniform. Both methods
+t = 0.5.  The particles have equal masses (square or hexagonal rows, positions()); their x positions put
+the lattice's rows at the density: the mass coordinate of x, x - a (cos 2 pi x - 1) / (2 pi), is uniform. Both methods
 read the same particles (a data file written here) and states, and are measured the same way
 as the strips (cases/strips.py): L1(rho) volume-weighted and particle-weighted over the whole
 period, L1(u), L1(p); LAMMPS SPH at its shock-tube smoothing (cut-off 4 dx, alpha 0.75).
@@ -75,25 +75,39 @@ def shock_time(a=AMPLITUDE):
     return 1.0 / (0.5 * (GAMMA + 1.0) * _sound(1.0) * 2.0 * np.pi * a)
 
 
-def positions(resolution, rows=ROWS, a=AMPLITUDE):
-    """Equal-mass particles: `resolution` columns whose mass coordinate is uniform, `rows`
-    rows dy = 1/resolution apart (the mean spacing); returns (x, y)."""
-    n = resolution
-    xi = (np.arange(n) + 0.5) / n
-    x = xi.copy()
-    for _ in range(100):    # x - a (cos 2 pi x - 1)/(2 pi) = xi, a contraction for a < 1
-        x = xi + a * (np.cos(2.0 * np.pi * x) - 1.0) / (2.0 * np.pi)
-    dy = 1.0 / n
-    X, Y = np.meshgrid(x, (np.arange(rows) + 0.5) * dy)
-    return X.ravel(), Y.ravel()
+def positions(resolution, rows=ROWS, a=AMPLITUDE, lattice="sq"):
+    """Equal-mass particles of area 1/resolution^2 each, placed so that their mass coordinate
+    is uniform along x; returns (x, y, dy), dy the row spacing. lattice 'sq': `resolution`
+    columns, rows dy = 1/resolution apart. 'hex': the rows of a hexagonal lattice, n columns
+    with n the integer nearest resolution (sqrt(3)/2)^(1/2) (spacing 1/n along x, exactly
+    periodic), rows n / resolution^2 apart (sqrt(3)/2 of the column spacing to within 1/n),
+    every second row shifted by half a column; `rows` must be even."""
+    if lattice == "sq":
+        n, dy, shift = resolution, 1.0 / resolution, 0.0
+    elif lattice == "hex":
+        if rows % 2:
+            raise ValueError(f"rows {rows}: a periodic hexagonal strip needs an even number")
+        n = int(round(resolution * np.sqrt(0.5 * np.sqrt(3.0))))
+        dy, shift = n / resolution ** 2, 0.5
+    else:
+        raise ValueError(f"lattice {lattice!r}: sq or hex")
+    X, Y = [], []
+    for k in range(rows):
+        xi = (np.arange(n) + 0.5 + (shift if k % 2 else 0.0)) / n
+        x = xi.copy()
+        for _ in range(100):    # x - a (cos 2 pi x - 1)/(2 pi) = xi, a contraction for a < 1
+            x = xi + a * (np.cos(2.0 * np.pi * x) - 1.0) / (2.0 * np.pi)
+        X.append(np.mod(x, 1.0))
+        Y.append(np.full(n, (k + 0.5) * dy))
+    return np.concatenate(X), np.concatenate(Y), dy
 
 
-def write_data(path, resolution, rows, lam):
-    x, y = positions(resolution, rows)
-    dy = 1.0 / resolution
+def write_data(path, resolution, rows, lam, lattice="sq"):
+    x, y, dy = positions(resolution, rows, lattice=lattice)
+    dz = 1.0 / resolution
     lines = ["simple wave (csph_vd3.cases.smooth)", "", f"{len(x)} atoms", "1 atom types", "",
              "0.0 1.0 xlo xhi", f"0.0 {float(rows * dy)!r} ylo yhi",
-             f"{float(-0.5 * dy)!r} {float(0.5 * dy)!r} zlo zhi", "",
+             f"{float(-0.5 * dz)!r} {float(0.5 * dz)!r} zlo zhi", "",
              f"Atoms # {'sph' if lam else 'atomic'}", ""]
     for k, (xk, yk) in enumerate(zip(x.tolist(), y.tolist())):
         if lam:    # id type rho esph cv x y z (the states are set afterwards)
@@ -140,15 +154,15 @@ def input_text(method, resolution, rows=ROWS, drift=0.0, options="", fix_options
 
 
 def run(method="csph", resolution=100, rows=ROWS, drift=0.0, options="", fix_options="",
-        nprocs=1, cwd=None) -> Measurement:
+        nprocs=1, cwd=None, lattice="sq") -> Measurement:
     """Run and measure the wave; Measurement.l1 has 'rho' (volume-weighted), 'rho_part'
-    (particle-weighted), 'u', 'p' (volume-weighted)."""
+    (particle-weighted), 'u', 'p' (volume-weighted). lattice: 'sq' or 'hex' (positions())."""
     folder = Path(cwd) if cwd is not None else Path(tempfile.mkdtemp(prefix="csph-wave-"))
     folder.mkdir(parents=True, exist_ok=True)
     lam = method == "lammps-sph"
     if not lam and method != "csph":
         raise ValueError(f"method {method!r}: csph or lammps-sph")
-    write_data(folder / "wave.data", resolution, rows, lam)
+    write_data(folder / "wave.data", resolution, rows, lam, lattice)
     text = input_text(method, resolution, rows, drift, options, fix_options)
     res, folder, pwall = run_input(text, nprocs=nprocs, cwd=folder)
     wall, steps, natoms, np_, mem = loop_stats(res.stdout)
@@ -163,7 +177,7 @@ def run(method="csph", resolution=100, rows=ROWS, drift=0.0, options="", fix_opt
     o = np.argsort(np.mod(x, 1.0), kind="stable")
     return Measurement("simple_wave", name, resolution, natoms, steps, wall, errs, t,
                        nprocs=np_, process_wall=pwall, memory_mb=mem,
-                       extra={"rows": rows, "drift": drift, "t_shock": shock_time(),
+                       extra={"rows": rows, "lattice": lattice, "drift": drift, "t_shock": shock_time(),
                               "rho_max": float(rho.max())},
                        profile={"x": np.mod(x, 1.0)[o], "rho": rho[o], "u": u[o], "p": p[o],
                                 "rho_ex": rex[o]})
