@@ -23,6 +23,7 @@ namespace CSPH {
   struct SmoothingLength {
     double eta = 0.0;         // h = eta (m/rho)^(1/d) within [hmin, hmax] x the pair_coeff h; 0 = fixed h
     double hmin = 1.0, hmax = 2.0;    // factors of the pair_coeff h (h adaptive)
+    double hsoft = 0.0;       // relative width of the smooth lower bound (0: h is cut at hmin)
     bool uniaxial = false;    // growth beyond the pair_coeff h as if the expansion were uniaxial
     int dimension = 3;
     std::vector<double> h;    // per type: the pair_coeff h of the type with itself
@@ -52,7 +53,12 @@ namespace CSPH {
         hv = h[t] * (dimension == 3 ? r * r * r : r * r);
       }
       const double lo = hmin * h[t], hi = hmax * h[t];
-      return hv < lo ? lo : (hv > hi ? hi : hv);
+      // the lower bound, smooth (hsoft > 0): below lo, h = lo (1 + w expm1((hv/lo - 1)/w)),
+      // which meets hv at lo with the same slope and tends to (1 - w) lo under strong
+      // compression. A cut (h = max(hv, lo)) has a kink where the density crosses its value at
+      // rest, and the kink's error held a smooth wave's order at 1.4 (1.9 with w = 0.02)
+      if (hv < lo) return hsoft > 0.0 ? lo * (1.0 + hsoft * std::expm1((hv / lo - 1.0) / hsoft)) : lo;
+      return hv > hi ? hi : hv;
     }
   };
 

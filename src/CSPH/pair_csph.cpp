@@ -6,7 +6,7 @@
 ------------------------------------------------------------------------- */
 
 // pair_style csph [kernel wendland/c2|wendland/c4|cubic] [solver acoustic|impedance|hllc]
-//                 [order 1|2] [limiter minmod|vanleer] [h fixed|adaptive eta [hmin a] [hmax b] [expansion uniaxial|isotropic]]
+//                 [order 1|2] [limiter minmod|vanleer] [h fixed|adaptive eta [hmin a] [hmax b] [hsoft w] [expansion uniaxial|isotropic]]
 //                 [artificial_stress eps] [wall face coord [friction mu] ...]
 // pair_coeff I J h
 //
@@ -49,7 +49,7 @@ PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), h(nullptr), hinv(nullptr), gnorm(nullptr), wnorm(nullptr), hub(nullptr),
     comm_mode(COMM_RATES), nmax_grad(0), nmax_pack(0), ngrad(ngrad_of(true, true)), grad(nullptr), pk(nullptr),
     rates4(nullptr), nmax_rates4(0), nrate_comm(RATE_DC + 1), ndens_kernel(NDENS_DEFAULT), smooth_rate(SMOOTH_RATE_DEFAULT), ndens_w(false), nkc4(0.0), rates(nullptr), vsig(nullptr), dnk(nullptr), ncross(nullptr), cross_material(false), nmax_solid(0), qs(nullptr), vgrad(nullptr), fracture(false), nkept(0.0), fix_history(nullptr), nbcap(0), nbj(nullptr), nbd(nullptr), range_nall(-1), art_eps(ART_EPS_DEFAULT), hatom(nullptr), eta(ETA_DEFAULT),
-    eta_set(ETA_DEFAULT), h_given(false), hmin(HMIN_DEFAULT), hmax(HMAX_DEFAULT), expansion(EXPAND_ISOTROPIC), knorm(0.0), kself(0.0),
+    eta_set(ETA_DEFAULT), h_given(false), hmin(HMIN_DEFAULT), hmax(HMAX_DEFAULT), hsoft(HSOFT_DEFAULT), expansion(EXPAND_ISOTROPIC), knorm(0.0), kself(0.0),
     dimension(3)
 {
   restartinfo = 1;
@@ -132,6 +132,7 @@ void PairCSPH::settings(int narg, char **arg)
   h_given = false;
   hmin = HMIN_DEFAULT;
   hmax = HMAX_DEFAULT;
+  hsoft = HSOFT_DEFAULT;
   expansion = EXPAND_ISOTROPIC;
   art_eps = ART_EPS_DEFAULT;
   correct_kernel = true;    // the default at order 2 (fluids); order 1 has no gradient pass
@@ -177,7 +178,7 @@ void PairCSPH::settings(int narg, char **arg)
         // optional bounds, factors of the pair_coeff h, and the growth rule
         while (iarg + 2 < narg &&
                (strcmp(arg[iarg + 2], "hmin") == 0 || strcmp(arg[iarg + 2], "hmax") == 0 ||
-                strcmp(arg[iarg + 2], "expansion") == 0)) {
+                strcmp(arg[iarg + 2], "hsoft") == 0 || strcmp(arg[iarg + 2], "expansion") == 0)) {
           if (iarg + 3 >= narg)
             utils::missing_cmd_args(FLERR, std::string("pair_style csph h adaptive ") + arg[iarg + 2],
                                     error);
@@ -194,7 +195,12 @@ void PairCSPH::settings(int narg, char **arg)
             continue;
           }
           const double v = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-          if (strcmp(arg[iarg + 2], "hmin") == 0) {
+          if (strcmp(arg[iarg + 2], "hsoft") == 0) {
+            if (!(v >= 0.0 && v < 1.0))
+              error->all(FLERR, iarg + 3, "Pair csph h adaptive hsoft must be >= 0 and < 1, not {}",
+                         arg[iarg + 3]);
+            hsoft = v;
+          } else if (strcmp(arg[iarg + 2], "hmin") == 0) {
             if (!(v > 0.0))
               error->all(FLERR, iarg + 3, "Pair csph h adaptive hmin must be > 0, not {}", arg[iarg + 3]);
             hmin = v;
@@ -341,6 +347,7 @@ void PairCSPH::init_style()
   hrule.eta = eta;
   hrule.hmin = hmin;
   hrule.hmax = hmax;
+  hrule.hsoft = hsoft;
   hrule.uniaxial = expansion == EXPAND_UNIAXIAL;
   hrule.dimension = dimension;
   hrule.h.assign(atom->ntypes + 1, 0.0);
@@ -409,12 +416,16 @@ void PairCSPH::write_restart_settings(FILE *fp)
   // format before the last two (expansion alone, 0 or 1) reads as their defaults (0)
   // bit 12: the walls' friction coefficients follow (written only if a wall has friction: a
   // file without it is the format before friction, which reads as free slip)
+  // bit 13: hsoft follows (after the friction coefficients; a file without it is the format
+  // before the smooth lower bound of h, whose runs cut h at hmin: it reads as hsoft 0)
   bool friction = false;
   for (const auto &w : walls) friction = friction || w.mu > 0.0;
-  const int rule = expansion | (ndens_kernel << 4) | (smooth_rate << 8) | (friction ? 1 << 12 : 0);
+  const int rule = expansion | (ndens_kernel << 4) | (smooth_rate << 8) | (friction ? 1 << 12 : 0) |
+      (1 << 13);
   fwrite(&rule, sizeof(int), 1, fp);
   if (friction)
     for (const auto &w : walls) fwrite(&w.mu, sizeof(double), 1, fp);
+  fwrite(&hsoft, sizeof(double), 1, fp);
 }
 
 void PairCSPH::read_restart_settings(FILE *fp)
@@ -469,6 +480,9 @@ void PairCSPH::read_restart_settings(FILE *fp)
     if (comm->me == 0 && (rule >> 12) & 1) utils::sfread(FLERR, &w.mu, sizeof(double), 1, fp, nullptr, error);
     MPI_Bcast(&w.mu, 1, MPI_DOUBLE, 0, world);
   }
+  hsoft = 0.0;
+  if (comm->me == 0 && (rule >> 13) & 1) utils::sfread(FLERR, &hsoft, sizeof(double), 1, fp, nullptr, error);
+  MPI_Bcast(&hsoft, 1, MPI_DOUBLE, 0, world);
 }
 
 void PairCSPH::write_restart(FILE *fp)

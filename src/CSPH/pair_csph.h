@@ -255,8 +255,10 @@ class PairCSPH : public Pair {
   double eta_set;       // as given (or the default); eta is 0 with summation density unless given
   bool h_given;         // the h keyword was used
   double hmin, hmax;    // factors of the pair_coeff h (h adaptive); the cut-off is 2 hmax h
+  double hsoft;         // relative width of the smooth lower bound of h (h adaptive; 0: a cut)
   int expansion;        // EXPAND_ISOTROPIC (the default) or EXPAND_UNIAXIAL: how h grows above h0
-  static constexpr double ETA_DEFAULT = 1.6, HMIN_DEFAULT = 1.0, HMAX_DEFAULT = 2.0;
+  static constexpr double ETA_DEFAULT = 1.6, HMIN_DEFAULT = 1.0, HMAX_DEFAULT = 2.0,
+                          HSOFT_DEFAULT = 0.02;
   enum { EXPAND_UNIAXIAL = 0, EXPAND_ISOTROPIC = 1 };
   double knorm;      // kernel normalisation A_d
   double kself;      // the kernel's f(0): W(0) = A_d f(0) / h^d, the self term of n_i
