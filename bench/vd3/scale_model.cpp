@@ -127,12 +127,30 @@ int main(int argc, char **argv)
   VD3::OwnerSearch search;
   search.prepare(b, P, gen.data(), w.data());
   const double t_bins = now() - t0;
-  // the cells and links of 16 ranks now (home first), timed and counted per rank on average:
-  // a few milliseconds each, which the load of a shared machine would otherwise blur
+  // the cells and links of 16 ranks (home last), timed and counted per rank on average: a
+  // few milliseconds each, which the load of a shared machine would otherwise blur. Two
+  // paths side by side: as main (the reach of the near cells the largest cell radius of all
+  // P, an allreduce in comm vd3, taken here from all cells) and now (the reach the rank's own
+  // cell radius, the cells it must tell, VD3::must_tell, and the cells that tell it, which it
+  // adds). Who tells a rank is found from the cells of all P (model bookkeeping, untimed:
+  // VD3::tells over the cells main's path finds, which hold every cell that can link); the
+  // messages are counted. Both paths' links are compared for every rank
   const int nhomes = std::min(P, 16);
-  double t_near = 0.0, t_links_near = 0.0, nnear = 0.0;
+  double t_near = 0.0, t_links_near = 0.0, nnear = 0.0;       // main's path (largest radius)
+  double t_loc = 0.0, t_links_loc = 0.0, nloc = 0.0, ntold = 0.0, ntell = 0.0, reach = 0.0;
+  std::size_t mem_loc = 0;
   VD3::CellSet near;
-  int mode = 0;
+  std::vector<std::vector<int>> told_of(nhomes);    // the ranks that tell rank r (global ids)
+  int mode = 0, loc_differ = 0;
+  auto same_links = [](const std::vector<VD3::Link> &p, const std::vector<VD3::Link> &q) {
+    if (p.size() != q.size()) return false;
+    for (std::size_t l = 0; l < p.size(); l++) {
+      if (p[l].proc != q[l].proc || p[l].zones.size() != q[l].zones.size()) return false;
+      for (int k = 0; k < 3; k++)
+        if (p[l].shift[k] != q[l].shift[k]) return false;
+    }
+    return true;
+  };
   for (int r = nhomes - 1; r >= 0; r--) {
     const int h = (home + r * 7919) % P;
     t0 = now();
@@ -151,21 +169,49 @@ int main(int argc, char **argv)
     for (std::size_t i = 0; i < near.ids.size(); i++)
       mem_now += cell_bytes(near.cells[i]) + geom_bytes(ngeoms[i]);
     mem_now += link_bytes(links_near);
+
+    // now: the rank's own radius as the reach, then the cells that tell it
+    std::vector<int> &told = told_of[r];
+    if (docells)
+      for (int j : near.ids)
+        if (j != h && VD3::tells(b, cells[j], cells[h], cut)) told.push_back(j);
+    t0 = now();
+    VD3::Cell own2;
+    VD3::own_cell(b, P, gen.data(), w.data(), search, h, own2);
+    const double rho = VD3::cell_radius(own2);
+    VD3::CellSet loc;
+    VD3::near_cells(b, P, gen.data(), w.data(), search, own2, h, cut, rho, loc);
+    ntell += VD3::must_tell(b, loc, h, cut).size();
+    std::vector<int> add;
+    for (int j : told)
+      if (loc.index(j) < 0) add.push_back(j);
+    VD3::add_cells(b, P, gen.data(), w.data(), search, add, loc);
+    std::vector<VD3::CellGeom> lgeoms(loc.ids.size());
+    for (std::size_t i = 0; i < loc.ids.size(); i++)
+      VD3::cell_geometry(b, loc.cells[i], 1, lgeoms[i]);
+    t_loc += now() - t0;
+    t0 = now();
+    std::vector<VD3::Link> links_loc;
+    VD3::home_links(b, loc, lgeoms, h, cut, links_loc, nsend);
+    t_links_loc += now() - t0;
+    nloc += loc.ids.size();
+    ntold += add.size();
+    reach += rho;
+    for (std::size_t i = 0; i < loc.ids.size(); i++)
+      mem_loc += cell_bytes(loc.cells[i]) + geom_bytes(lgeoms[i]);
+    mem_loc += link_bytes(links_loc);
+    if (docells && !same_links(links_near, links_loc)) loc_differ++;
   }
   t_near /= nhomes;
   t_links_near /= nhomes;
   nnear /= nhomes;
   mem_now /= nhomes;
-  // the links now are those of before: same ranks and shifts in the same order
+  t_loc /= nhomes, t_links_loc /= nhomes, nloc /= nhomes, ntold /= nhomes, ntell /= nhomes;
+  reach /= nhomes;
+  mem_loc /= nhomes;
+  // main's near cells give home the links of all P: same ranks and shifts in the same order
   int link_differ = 0;
-  if (docells) {
-    link_differ = links_all.size() != links_near.size();
-    for (std::size_t l = 0; !link_differ && l < links_all.size(); l++) {
-      const VD3::Link &p = links_all[l], &q = links_near[l];
-      link_differ = p.proc != q.proc || p.zones.size() != q.zones.size();
-      for (int k = 0; k < 3; k++) link_differ |= p.shift[k] != q.shift[k];
-    }
-  }
+  if (docells) link_differ = !same_links(links_all, links_near) + loc_differ;
   const VD3::Cell &mine = near.cells[near.index(home)];
 
   // the rank's atoms: uniform in home's cell (rejection in its bounding box), then moved by
@@ -319,7 +365,15 @@ int main(int argc, char **argv)
     VD3::Cell own;
     VD3::CellSet hnear;
     VD3::own_cell(b, nh, H.g.data(), H.w.data(), hs, hl, own);
-    VD3::near_cells(b, nh, H.g.data(), H.w.data(), hs, own, hl, cut, rhomax, hnear);
+    VD3::near_cells(b, nh, H.g.data(), H.w.data(), hs, own, hl, cut, VD3::cell_radius(own),
+                    hnear);
+    std::vector<int> hadd;    // the ranks that tell h, by their held slots
+    for (int j : told_of[r]) {
+      const int sj = H.slot(j);
+      if (sj < 0) hdiffer |= 1;    // comm vd3 would gather: the model's held set too small
+      else hadd.push_back(sj);
+    }
+    VD3::add_cells(b, nh, H.g.data(), H.w.data(), hs, hadd, hnear);
     std::vector<VD3::CellGeom> hg(hnear.ids.size());
     for (std::size_t i = 0; i < hnear.ids.size(); i++)
       VD3::cell_geometry(b, hnear.cells[i], 1, hg[i]);
@@ -475,7 +529,8 @@ int main(int argc, char **argv)
     VD3::Cell own;
     VD3::CellSet inear;
     VD3::own_cell(b, P, gen.data(), w.data(), is, home, own);
-    VD3::near_cells(b, P, gen.data(), w.data(), is, own, home, cut, rhomax, inear);
+    VD3::near_cells(b, P, gen.data(), w.data(), is, own, home, cut, VD3::cell_radius(own), inear);
+    VD3::add_cells(b, P, gen.data(), w.data(), is, told_of[0], inear);
     VD3::GenSet cutset;
     VD3::held_select(b, allset, home, R, cutset);
     t_install = now() - t0;
@@ -502,12 +557,15 @@ int main(int argc, char **argv)
               "\"follow\": %d, \"local_differ\": %d, \"held\": %.1f, \"held_R\": %.4g, "
               "\"held_bins_s\": %.6g, \"held_cells_s\": %.6g, \"held_owner_s\": %.6g, "
               "\"round1_s\": %.6g, \"round1_bytes\": %zu, \"round2_s\": %.6g, "
-              "\"round2_bytes\": %zu, \"round2_plan\": %d, \"held_differ\": %d}\n",
+              "\"round2_bytes\": %zu, \"round2_plan\": %d, \"held_differ\": %d, "
+              "\"cells_loc_s\": %.6g, \"links_loc_s\": %.6g, \"loc\": %.1f, \"told\": %.2f, "
+              "\"tell\": %.2f, \"reach\": %.4g, \"mem_loc_bytes\": %zu, \"loc_differ\": %d}\n",
               dim, P, n, nall, away, t_all, t_ring, t_ring_build, t_cells, search.ring.size(),
               search.nwide, differ, (size_t) (4 * P * sizeof(double)), t_trial_all,
               t_trial_bins, t_trial_build, tdiffer, t_links, t_near, t_links_near, t_bins,
               nnear, mode, rhomax, links_near.size(), mem_before, mem_now, link_differ, recv_links,
               t_move_all, t_move_local, nfollow, ldiffer, nheld, R, t_hbins, t_hcells, t_howner,
-              t_round1, bytes1, t_round2, bytes2, plan.round2 ? 1 : 0, hdiffer);
+              t_round1, bytes1, t_round2, bytes2, plan.round2 ? 1 : 0, hdiffer, t_loc,
+              t_links_loc, nloc, ntold, ntell, reach, mem_loc, loc_differ);
   return differ ? 2 : 0;
 }

@@ -63,9 +63,28 @@ def run(dim, P, atoms, repeat):
                       "trial_all_s", "trial_bins_s", "trial_bins_build_s", "links_all_s",
                       "cells_near_s", "links_near_s", "bins_s", "move_all_s", "move_local_s",
                       "held_bins_s", "held_cells_s", "held_owner_s", "round1_s", "round2_s",
-                      "install_s"):
+                      "install_s", "cells_loc_s", "links_loc_s"):
                 best[k] = min(best[k], row[k])
     return best
+
+
+def cells_table(rows):
+    """The cells and links of a rebuild: all P (before ea7d147), the near cells within the
+    largest cell radius of all P (main), within the rank's own radius plus the cells that tell
+    it (now); time, cells and memory per rank (means over 16 ranks but for all P: one rank)."""
+    out = ["| dim | P | all P: cells + links (s) | largest radius: cells + links (s) | own radius "
+           "+ told: cells + links (s) | cells built: largest radius | own + told | of them told "
+           "| tells sent | reach: largest radius | own radius (mean) | memory, all P (KiB) | "
+           "largest radius (KiB) | own + told (KiB) |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append(f"| {r['dim']} | {r['P']} | {r['cells_all_s'] + r['links_all_s']:.3g} | "
+                   f"{r['cells_near_s'] + r['links_near_s']:.3g} | "
+                   f"{r['cells_loc_s'] + r['links_loc_s']:.3g} | {r['near']:.1f} | "
+                   f"{r['loc']:.1f} | {r['told']:.2f} | {r['tell']:.2f} | {r['rhomax']:.3g} | "
+                   f"{r['reach']:.3g} | {r['mem_before_bytes'] / 1024:.0f} | "
+                   f"{r['mem_now_bytes'] / 1024:.0f} | {r['mem_loc_bytes'] / 1024:.0f} |")
+    return "\n".join(out)
 
 
 def main():
@@ -91,15 +110,7 @@ def main():
               f"{r['wide']} | {r['ring']} | {r['ring_build_s']:.2g} | {r['cells_all_s']:.3g} | "
               f"{r['moved_away']} of {r['compared']} |")
     print()
-    print("| dim | P | cells, main: all P (s) | links, main: all P both ways (s) | cells now: "
-          "own + near (s) | links now (s) | cells built now | largest cell radius | memory "
-          "main (KiB) | memory now (KiB) | generator bins (s) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for r in rows:
-        print(f"| {r['dim']} | {r['P']} | {r['cells_all_s']:.3g} | {r['links_all_s']:.3g} | "
-              f"{r['cells_near_s']:.3g} | {r['links_near_s']:.2g} | {r['near']:.1f} | "
-              f"{r['rhomax']:.3g} | {r['mem_before_bytes'] / 1024:.0f} | "
-              f"{r['mem_now_bytes'] / 1024:.0f} | {r['bins_s']:.2g} |")
+    print(cells_table(rows))
     print()
     print("| dim | P | centroidal trial step, before: all P (s) | now: bins (s) | of it the "
           "bins' build (s) |")

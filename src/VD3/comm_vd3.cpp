@@ -46,7 +46,7 @@ static constexpr int NBIG = 64;               // generators a move may carry bey
 CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
     CommTiled(lmp, oldcomm), images(1), chamfer(1), zoneatoms(0), slab(-1), relaymin(128),
     time_cells(0.0), nmigrated(0), nlinks(0), nexch_local(0), nexch_irregular(0),
-    nexch_messages(0), nexch_bytes(0), cells_mode(0), ngather(0), nowner_far(0), nround2(0),
+    nexch_messages(0), nexch_bytes(0), cells_mode(0), ncells_told(0), ngather(0), nowner_far(0), nround2(0),
     nround1(0), nround1_direct(0), nround1_refused(0), nround1_messages(0), nround1_bytes(0),
     nround1_heldmsgs(0), full(true), heldradius(0.0), rhomax_last(0.0), wspread_last(0.0),
     cells_valid(false), cutlinks(-1.0),
@@ -498,21 +498,40 @@ void CommVD3::rebuild(double cut)
   const double wrange[2] = {-wall[0], wall[1]};
   search.prepare(vbox, n, gen.data(), wgt.data(), nprocs, wrange);
 
-  // my cell from the generators around it, then the largest cell radius over all ranks (one
-  // fixed-size reduction): it bounds how far a cell that links with mine can reach, so the
-  // cells near mine are found from the generator bins (see VD3::near_cells). All of it in
-  // slots of the held set, the ids of the ranks after it
+  // my cell from the generators around it, then the cells near mine (VD3::near_cells): those
+  // no larger than mine that can link with it, from the generator bins within my cell's
+  // radius of its box. Of two cells that can link the larger finds the smaller so: every rank
+  // tells the cells it found that may not find it (VD3::must_tell, one message each, NBX) and
+  // adds those that tell it. The largest cell radius over all ranks (one fixed-size
+  // reduction) bounds the region of every cell that can link with mine, which the held set
+  // must cover (covered()). All of it in slots of the held set, the ids of the ranks after it
   VD3::Cell own;
   VD3::own_cell(vbox, n, gen.data(), wgt.data(), search, home, own);
   double rho = VD3::cell_radius(own), rhomax = rho;
   MPI_Allreduce(&rho, &rhomax, 1, MPI_DOUBLE, MPI_MAX, world);
   VD3::CellSet near;
-  cells_mode = VD3::near_cells(vbox, n, gen.data(), wgt.data(), search, own, home, cut, rhomax,
-                               near);
+  cells_mode = VD3::near_cells(vbox, n, gen.data(), wgt.data(), search, own, home, cut,
+                               rho, near);
+  bool unheld = false;    // told by a rank I do not hold: the held set is too small
+  {
+    std::vector<int> dest, src, told;
+    for (int s : VD3::must_tell(vbox, near, home, cut)) dest.push_back(hid[s]);
+    const std::vector<std::vector<double>> msg(dest.size(), std::vector<double>(1, rho));
+    std::vector<std::vector<double>> got;
+    VD3::sparse_exchange(world, 12, dest, msg, src, got);
+    for (int r : src) {
+      const int s = held_slot(r);
+      if (s < 0) unheld = true;
+      else if (near.index(s) < 0) told.push_back(s);
+    }
+    ncells_told = told.size();
+    if (!told.empty())
+      cells_mode |= VD3::add_cells(vbox, n, gen.data(), wgt.data(), search, told, near);
+  }
   // a held set that cannot vouch for these cells (they grew since the move): all generators
   // by one gather, once (counted), and the held set from them
   if (!full) {
-    int bad = covered(near, rhomax, wrange[1], cut, false) ? 0 : 1, anybad = 0;
+    int bad = !unheld && covered(near, rhomax, wrange[1], cut, false) ? 0 : 1, anybad = 0;
     MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
     if (anybad) {
       std::vector<double> f, w;

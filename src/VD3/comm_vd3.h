@@ -105,6 +105,7 @@ class CommVD3 : public CommTiled {
   int forward_messages() const { return sendgroups.size(); }    // per forward comm
   int cells_built() const { return nearcells.ids.size(); }      // at the last rebuild
   int cells_mode;    // last rebuild: 1 if some near cells came from a container of all ranks
+  int ncells_told;   // last rebuild: near cells added because their rank told mine (larger)
   // counters since vd3 was installed (this rank): gathers of all generators (held sets that
   // could not carry a move or a rebuild, owners beyond them, and the global paths), atoms
   // whose owner lay beyond the held set, and held-set updates by round 2

@@ -298,16 +298,18 @@ void VD3Command::stats()
     mbins = nb->mbins;
     nbins = (double) nb->nbinx * nb->nbiny * nb->nbinz;
   }
-  // and the cells each rank built at its last rebuild, and whether from the whole box
+  // and the cells each rank built at its last rebuild, whether from the whole box, and how
+  // many of them it added as told by a larger cell
   // and the generators each rank holds, the atoms whose owner lay beyond them
-  double mine[11] = {(double) vd3->owner_ring(), (double) vd3->owner_wide(),
+  double mine[12] = {(double) vd3->owner_ring(), (double) vd3->owner_wide(),
                     (double) vd3->nexch_messages, (double) vd3->nexch_bytes,
                     (double) vd3->exchange_neighbours_count(), (double) vd3->forward_messages(),
                     mbins, (double) vd3->cells_built(), vd3->cells_mode ? 1.0 : 0.0,
-                    (double) vd3->held().size(), (double) vd3->nowner_far};
-  double sum[11], most[11];
-  MPI_Allreduce(mine, sum, 11, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(mine, most, 11, MPI_DOUBLE, MPI_MAX, world);
+                    (double) vd3->held().size(), (double) vd3->nowner_far,
+                    (double) vd3->ncells_told};
+  double sum[12], most[12];
+  MPI_Allreduce(mine, sum, 12, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(mine, most, 12, MPI_DOUBLE, MPI_MAX, world);
   if (comm->me == 0) {
     const double nlocal = std::max<double>(1.0, (double) vd3->nexch_local);
     utils::logmesg(lmp,
@@ -323,8 +325,8 @@ void VD3Command::stats()
       utils::logmesg(lmp, "vd3 stats: neighbor bins per rank {:.4g} mean {:.0f} max, {:.0f} "
                      "over the box\n", sum[6] / nprocs, most[6], nbins);
     utils::logmesg(lmp, "vd3 stats: cells built per rank {:.4g} mean {:.0f} max of {}, {:.0f} "
-                   "ranks from a whole-box container\n", sum[7] / nprocs, most[7], nprocs,
-                   sum[8]);
+                   "ranks from a whole-box container, {:.0f} cells added as told by a larger "
+                   "one\n", sum[7] / nprocs, most[7], nprocs, sum[8], sum[11]);
     // the gathers are collective: every rank counts the same
     utils::logmesg(lmp, "vd3 stats: generators held per rank {:.4g} mean {:.0f} max of {}; "
                    "gathers of all generators {}, held-set updates by round 2 {}, owners "

@@ -539,18 +539,42 @@ void VD3::own_cell(const Box &b, int ngen, const double *gen, const double *w,
 
 /* ---------------------------------------------------------------------- */
 
+namespace {
+// true if generator g has an image (any periodic shift) within m of the box bbox (lo xyz,
+// hi xyz) along every axis of the dimension: the region of near_cells
+bool in_region_of(const Box &b, const double *bbox, double m, const double *g)
+{
+  for (int k = 0; k < b.dimension; k++) {
+    const double lo = bbox[k] - m, width = bbox[3 + k] + m - lo, x = g[k];
+    if (b.periodic[k]) {
+      if (width >= b.prd[k]) continue;
+      double t = x - lo;
+      t -= std::floor(t / b.prd[k]) * b.prd[k];
+      if (t > width) return false;
+    } else if (x < lo || x > lo + width)
+      return false;
+  }
+  return true;
+}
+
+// the margin of that region for a reach and a cutoff: round-off of the cells and the link
+// test's own (SMALL L on both sides, pieces grown by 1e-10 of the box)
+double region_margin(const Box &b, double reach, double cut)
+{
+  const double lmax = std::max(b.prd[0], std::max(b.prd[1], b.prd[2]));
+  return reach * (1.0 + 1.0e-9) + cut + 1.0e-8 * lmax;
+}
+}    // namespace
+
 int VD3::near_cells(const Box &b, int ngen, const double *gen, const double *w,
                     const OwnerSearch &search, const Cell &homecell, int home, double cut,
-                    double rhomax, CellSet &out)
+                    double reach, CellSet &out)
 {
   out.ids.assign(1, home);
   out.cells.assign(1, homecell);
   if (homecell.empty) return 0;    // no pieces: no links either way
 
-  // margins for the round-off of the cells and the link test's own (SMALL L on both
-  // sides, pieces grown by 1e-10 of the box)
-  const double lmax = std::max(b.prd[0], std::max(b.prd[1], b.prd[2]));
-  const double m = rhomax * (1.0 + 1.0e-9) + cut + 1.0e-8 * lmax;
+  const double m = region_margin(b, reach, cut);
   double qlo[3], qhi[3];
   for (int k = 0; k < 3; k++) {
     qlo[k] = b.lo[k];
@@ -560,39 +584,89 @@ int VD3::near_cells(const Box &b, int ngen, const double *gen, const double *w,
     qhi[k] = homecell.bbox[3 + k] + m;
   }
 
-  // the set: generators with an image in the region q (any periodic shift: links test them)
-  out.ids.clear();
+  // the set: generators with an image in the region q (any periodic shift: links test them),
+  // and home's face neighbours (the owner search's ring), whatever the reach
+  std::vector<int> ids;
   search.bins.in_region(qlo, qhi, b.periodic, [&](int i) {
-    for (int k = 0; k < b.dimension; k++) {
-      const double x = gen[3 * i + k], width = qhi[k] - qlo[k];
-      if (b.periodic[k]) {
-        if (width >= b.prd[k]) continue;
-        double t = x - qlo[k];
-        t -= std::floor(t / b.prd[k]) * b.prd[k];
-        if (t > width) return;
-      } else if (x < qlo[k] || x > qhi[k])
-        return;
-    }
-    out.ids.push_back(i);
+    if (i != home && in_region_of(b, homecell.bbox, m, gen + 3 * i)) ids.push_back(i);
   });
-  // home's generator lies in its own box, so in q; kept whatever the rounding of the filter
-  if (std::find(out.ids.begin(), out.ids.end(), home) == out.ids.end()) out.ids.push_back(home);
-  std::sort(out.ids.begin(), out.ids.end());
+  for (const auto &f : homecell.faces)
+    if (f.nbr >= 0 && f.nbr != home) ids.push_back(f.nbr);
+  return add_cells(b, ngen, gen, w, search, ids, out);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int VD3::add_cells(const Box &b, int ngen, const double *gen, const double *w,
+                   const OwnerSearch &search, std::vector<int> ids, CellSet &out)
+{
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::vector<int> fresh;
+  for (int i : ids)
+    if (out.index(i) < 0) fresh.push_back(i);
+  if (fresh.empty()) return 0;
 
   // each cell as its own rank builds it (the same function of the same generators: the same
   // bits), those whose cube spans the box from one container of all generators
-  out.cells.assign(out.ids.size(), Cell());
+  std::vector<Cell> made(fresh.size());
   std::vector<int> rest, at;
-  for (std::size_t i = 0; i < out.ids.size(); i++) {
-    if (out.ids[i] == home) out.cells[i] = homecell;
-    else if (!direct_cell(b, gen, w, search, out.ids[i], out.cells[i]))
-      rest.push_back(out.ids[i]), at.push_back(i);
+  for (std::size_t i = 0; i < fresh.size(); i++)
+    if (!direct_cell(b, gen, w, search, fresh[i], made[i])) rest.push_back(fresh[i]), at.push_back(i);
+  if (!rest.empty()) {
+    std::vector<Cell> some;
+    whole_box_cells(b, ngen, gen, w, rest, some);
+    for (std::size_t i = 0; i < rest.size(); i++) made[at[i]] = some[i];
   }
-  if (rest.empty()) return 0;
-  std::vector<Cell> some;
-  whole_box_cells(b, ngen, gen, w, rest, some);
-  for (std::size_t i = 0; i < rest.size(); i++) out.cells[at[i]] = some[i];
-  return 1;
+
+  // merged into the set, ids ascending
+  CellSet merged;
+  merged.ids.reserve(out.ids.size() + fresh.size());
+  merged.cells.reserve(out.ids.size() + fresh.size());
+  std::size_t p = 0, q = 0;
+  while (p < out.ids.size() || q < fresh.size()) {
+    if (q == fresh.size() || (p < out.ids.size() && out.ids[p] < fresh[q])) {
+      merged.ids.push_back(out.ids[p]);
+      merged.cells.push_back(std::move(out.cells[p++]));
+    } else {
+      merged.ids.push_back(fresh[q]);
+      merged.cells.push_back(std::move(made[q++]));
+    }
+  }
+  out = std::move(merged);
+  return rest.empty() ? 0 : 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool VD3::tells(const Box &b, const Cell &from, const Cell &to, double cut)
+{
+  if (from.empty || to.empty) return false;    // no pieces: no links either way
+  const double lmax = std::max(b.prd[0], std::max(b.prd[1], b.prd[2]));
+  // from's box grown by the cutoff and more than the link test's margins: a cell whose box
+  // does not meet it (for any periodic shift) has no link with from's either way
+  const double m = cut + 1.0e-8 * lmax;
+  for (int k = 0; k < b.dimension; k++) {
+    const double lo = from.bbox[k] - m, hi = from.bbox[3 + k] + m;
+    if (b.periodic[k] ? std::ceil((lo - to.bbox[3 + k]) / b.prd[k]) >
+                            std::floor((hi - to.bbox[k]) / b.prd[k])
+                      : to.bbox[k] > hi || to.bbox[3 + k] < lo)
+      return false;
+  }
+  // the region to's own near_cells searches (its radius as the reach), narrowed by more than
+  // the round-off of the copies of a cell: where from's generator lies inside it, to's rank
+  // finds from's cell by itself
+  return !in_region_of(b, to.bbox, cell_radius(to) + cut, from.g);
+}
+
+std::vector<int> VD3::must_tell(const Box &b, const CellSet &cells, int home, double cut)
+{
+  std::vector<int> out;
+  const Cell *mine = cells.find(home);
+  if (!mine) return out;
+  for (std::size_t i = 0; i < cells.ids.size(); i++)
+    if (cells.ids[i] != home && tells(b, *mine, cells.cells[i], cut)) out.push_back(cells.ids[i]);
+  return out;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -250,20 +250,36 @@ namespace VD3 {
   void own_cell(const Box &b, int ngen, const double *gen, const double *w,
                 const OwnerSearch &search, int home, Cell &cell);
 
-  // The cells that matter to the rank of generator home, given the largest cell radius rhomax
-  // over all generators: every cell whose piece can pass the link test (links_between) with
-  // home's, either way, for a ghost cutoff cut. That test needs the piece boxes within the
-  // cutoff (and round-off margins) along every axis, for some periodic shift; a cell's box
-  // lies within its radius <= rhomax of its generator along every axis (whatever the power
-  // weights: they shape the cells rhomax is measured on), so some periodic image of the
-  // generator is within rhomax + cut (+ margins) of home's bounding box along every axis.
-  // Those generators (from the bins) are the set, each cell built as own_cell() builds it.
-  // Home's cell (homecell, from own_cell()) is in the set. Returns 0 if every cell was cut
-  // directly, 1 if some came from the container of all generators (a box only a few cells
-  // wide: their cube spans it).
+  // The cells that matter to the rank of generator home for a ghost cutoff cut: every cell
+  // whose piece can pass the link test (links_between) with home's, either way, and no larger
+  // than reach. That test needs the piece boxes within the cutoff (and round-off margins)
+  // along every axis, for some periodic shift; a cell's box lies within its radius of its
+  // generator along every axis (whatever the power weights), so some periodic image of the
+  // generator of a cell of radius <= reach is within reach + cut (+ margins) of home's
+  // bounding box along every axis. Those generators (from the bins) and home's face
+  // neighbours (the owner search's ring) are the set, each cell built as own_cell() builds it.
+  // With reach the largest cell radius over all generators the set holds every cell that can
+  // link with home's; with reach home's own radius every such cell no larger than home's,
+  // and each larger one finds home's cell by its own reach and tells home (must_tell), whose
+  // rank adds it (add_cells). Home's cell (homecell, from own_cell()) is in the set. Returns
+  // 0 if every cell was cut directly, 1 if some came from the container of all generators (a
+  // box only a few cells wide: their cube spans it).
   int near_cells(const Box &b, int ngen, const double *gen, const double *w,
                  const OwnerSearch &search, const Cell &homecell, int home, double cut,
-                 double rhomax, CellSet &out);
+                 double reach, CellSet &out);
+  // the cells of the generators ids added to the set (those already in it skipped, ids
+  // ascending after it); the return value of near_cells
+  int add_cells(const Box &b, int ngen, const double *gen, const double *w,
+                const OwnerSearch &search, std::vector<int> ids, CellSet &out);
+  // The cells of a set that must be told of home's (near_cells of home with its own radius
+  // as the reach): those whose boxes come within the cutoff of home's (a link either way is
+  // possible) and whose own near_cells, with their own radius as the reach, may miss home's
+  // generator (it lies outside their region narrowed by more than the round-off of a cell's
+  // copies). Of two cells that can link, the one with the larger radius finds the other by
+  // its reach, so every pair is known to both sides once these are told.
+  std::vector<int> must_tell(const Box &b, const CellSet &cells, int home, double cut);
+  // the test of must_tell for one pair: the rank of cell from tells the rank of cell to
+  bool tells(const Box &b, const Cell &from, const Cell &to, double cut);
 
   // the piece of a cell that holds its atoms: bounding box (lo xyz, hi xyz) and an image
   // shift (3 integers, always 0 now: atoms are stored unwrapped in their cell); walls on

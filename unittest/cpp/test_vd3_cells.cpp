@@ -242,6 +242,7 @@ struct Local {
   double len[3];
   int periodic, images;    // per box, as CommVD3: z never periodic in 2-D
   bool power;
+  bool sparse = false;    // most generators in a tenth of the box, a few big cells around it
 };
 
 class LocalCells : public ::testing::TestWithParam<Local> {};
@@ -277,7 +278,12 @@ TEST_P(LocalCells, SameCellsAndLinksAsTheWholeBuild)
   // one generator per unit of length^dim, a cutoff of 0.3 of a cell
   int n = 1;
   for (int k = 0; k < c.dimension; k++) n *= static_cast<int>(c.len[k]);
-  const std::vector<double> gen = random_generators(b, n, 4242u + n);
+  std::vector<double> gen = random_generators(b, n, 4242u + n);
+  if (c.sparse)
+    // matter in a slab along x of a tenth of the box: all but every 25th generator in it,
+    // whose cells in the vacuum span several times the slab's cells
+    for (int i = 0; i < n; i++)
+      if (i % 25) gen[3 * i] = b.lo[0] + 0.45 * b.prd[0] + 0.1 * (gen[3 * i] - b.lo[0]);
   std::vector<double> w(n, 0.0);
   if (c.power) {
     std::mt19937 rng(11);
@@ -301,8 +307,17 @@ TEST_P(LocalCells, SameCellsAndLinksAsTheWholeBuild)
 
   OwnerSearch search;
   search.prepare(b, n, gen.data(), w.data());
-  int local = 0;
-  for (int home : {0, n / 5, n / 2, (4 * n) / 5, n - 1}) {
+  int local = 0, ntold = 0;
+  std::size_t nlocal = 0, nglobal = 0;
+  std::vector<int> homes = {0, n / 5, n / 2, (4 * n) / 5, n - 1};
+  if (c.sparse)
+    // ranks of the slab a cell or two from its face, within the cutoff of the big cells of
+    // the vacuum but not their face neighbours
+    for (int i = 1; i < n && homes.size() < 10; i++) {
+      const double x = gen[3 * i] - b.lo[0] - 0.45 * b.prd[0];
+      if (i % 25 && x > 0.3 * cut && x < 1.5 * cut) homes.push_back(i);
+    }
+  for (int home : homes) {
     Cell own;
     own_cell(b, n, gen.data(), w.data(), search, home, own);
     expect_same_cell(own, all[home], L, "own cell", home);
@@ -336,6 +351,36 @@ TEST_P(LocalCells, SameCellsAndLinksAsTheWholeBuild)
           EXPECT_NEAR(a.planes[q], e.planes[q], 1e-9 * L);
       }
     }
+    // the reach of home's own radius and the cells that tell home (those that can link and
+    // are larger, VD3::tells, as comm vd3 gets them): the same links again
+    CellSet loc;
+    near_cells(b, n, gen.data(), w.data(), search, own, home, cut, cell_radius(own), loc);
+    std::vector<int> told;
+    for (int j = 0; j < n; j++)
+      if (j != home && tells(b, all[j], all[home], cut)) told.push_back(j);
+    for (int j : told) ntold += loc.index(j) < 0;
+    add_cells(b, n, gen.data(), w.data(), search, told, loc);
+    std::vector<CellGeom> lgeoms(loc.ids.size());
+    for (std::size_t i = 0; i < loc.ids.size(); i++) {
+      expect_same_cell(loc.cells[i], all[loc.ids[i]], L, "local cell", loc.ids[i]);
+      cell_geometry(b, loc.cells[i], 1, lgeoms[i]);
+    }
+    std::vector<Link> ll;
+    std::vector<int> sl;
+    home_links(b, loc, lgeoms, home, cut, ll, sl);
+    ASSERT_EQ(lw.size(), ll.size()) << "home " << home;
+    for (std::size_t l = 0; l < lw.size(); l++) {
+      EXPECT_EQ(lw[l].proc, ll[l].proc);
+      for (int k = 0; k < 3; k++) EXPECT_EQ(lw[l].shift[k], ll[l].shift[k]);
+      EXPECT_EQ(lw[l].zones.size(), ll[l].zones.size());
+    }
+    // the face neighbours (the owner search's ring) whatever the reach
+    for (const auto &f : own.faces)
+      if (f.nbr >= 0) EXPECT_GE(loc.index(f.nbr), 0) << "face neighbour " << f.nbr;
+    if (!c.sparse || home % 25) {    // sparse: the ranks of the slab
+      nlocal += loc.ids.size();
+      nglobal += near.ids.size();
+    }
     // every rank that sends home ghosts has home among its near cells (so it tests it)
     for (int j = 0; j < n; j++) {
       if (j == home) continue;
@@ -348,10 +393,15 @@ TEST_P(LocalCells, SameCellsAndLinksAsTheWholeBuild)
       near_cells(b, n, gen.data(), w.data(), search, jown, j, cut, rhomax, jnear);
       EXPECT_GE(jnear.index(home), 0) << j << " sends to " << home;
     }
-    // a local set, not all ranks
-    EXPECT_LT(near.ids.size(), static_cast<std::size_t>(n)) << "home " << home;
+    // a local set, not all ranks (sparse: the largest radius spans the box, not the own)
+    EXPECT_LT((c.sparse ? loc : near).ids.size(), static_cast<std::size_t>(n)) << "home " << home;
   }
-  EXPECT_GT(local, 0) << "no home used a local container";
+  if (!c.sparse) EXPECT_GT(local, 0) << "no home used a local container";
+  // the own radius builds fewer cells than the largest; in the slab far fewer, and in 3-d
+  // some cells of the slab's face reach the small ones beyond their reach: they are told
+  EXPECT_LE(nlocal, nglobal);
+  if (c.sparse) EXPECT_LT(2 * nlocal, nglobal);
+  if (c.sparse && c.dimension == 3) EXPECT_GT(ntold, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -361,7 +411,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Local{"walls_2d", 2, {30, 10, 1}, 0, 0, false},
                       Local{"images_no_2d", 2, {30, 10, 1}, 1, 0, true},
                       Local{"strip_3d", 3, {30, 5, 5}, 1, 1, false},
-                      Local{"walls_power_3d", 3, {12, 12, 6}, 0, 0, true}),
+                      Local{"walls_power_3d", 3, {12, 12, 6}, 0, 0, true},
+                      Local{"sparse_2d", 2, {24, 10, 1}, 1, 1, false, true},
+                      Local{"sparse_walls_3d", 3, {10, 5, 5}, 0, 0, true, true}),
     [](const ::testing::TestParamInfo<Local> &p) { return std::string(p.param.name); });
 
 }    // namespace

@@ -232,6 +232,47 @@ def test_local_cells_equal_brick(run, tmp_path, deck, zone):
     assert 2 <= followed <= 10
 
 
+# 16 generators of a 2-d LJ box (LJ_2D: 30.78 sigma, ghost cutoff 2.8): 12 in the central
+# 0.4 of the box, 4 around it, whose cells are several times larger. The near cells of a rank
+# are found within its own cell's radius (VD3::near_cells); here some small cells can link
+# with a large cell whose generator lies beyond that reach, and are told by its rank
+# (VD3::must_tell): without the tells 136 forward messages instead of the 138 that the reach
+# of the largest radius (main before this) gives, as the links are
+TOLD_GENERATORS = """9.371992 12.183476
+19.288640 14.435756
+18.668059 14.184244
+20.642844 11.039367
+14.193507 19.310862
+13.579489 15.171775
+9.897734 12.525639
+17.565473 12.936798
+14.655892 15.773482
+15.559696 17.529162
+13.331079 12.614636
+17.363538 12.708539
+3.503512 20.479882
+14.753983 19.971613
+21.146625 1.013989
+6.969780 17.544772
+"""
+FORWARD = re.compile(r"vd3 stats: forward comm messages per rank (\S+) mean")
+
+
+def test_cells_told_by_a_larger_one(run, tmp_path):
+    steps = THERMO + "thermo 50\nrun 200\n"
+    ref = run(LJ_2D + steps, nprocs=16, cwd=tmp_path / "brick")
+    assert ref.ok, ref.stdout[-2000:] + ref.stderr[-2000:]
+    (tmp_path / "vd3").mkdir()
+    (tmp_path / "vd3" / "gens.txt").write_text(TOLD_GENERATORS)
+    res = run(LJ_2D + "vd3 init file gens.txt\n" + steps + "vd3 stats\n", nprocs=16,
+              cwd=tmp_path / "vd3")
+    assert res.ok, res.stdout[-2000:] + res.stderr[-2000:]
+    assert_same_thermo(res.thermo[-1], ref.thermo[-1], 1e-9)
+    told = int(re.findall(r"(\d+) cells added as told by a larger one", res.stdout)[-1])
+    assert told >= 1
+    assert float(FORWARD.findall(res.stdout)[-1]) * 16 == 138
+
+
 # ---------------------------------------------------------------------------------------
 # held generators: each rank holds those of its neighbourhood (within the held radius of its
 # own, vd3_genset.h), updated after a move by messages between held ranks
