@@ -8,12 +8,16 @@
 //   cells_all   VD3::compute_cells: every cell, as every rank built them before (ea7d147)
 //   links_all   the link build before: pieces and planes of all P cells, home's links to all
 //               P and every rank's links to home (its receive counts), VD3::links_between
-//   cells_near  the cell build now: VD3::own_cell, then VD3::near_cells (the largest cell
-//               radius, an allreduce in comm vd3, taken here from all cells) and their pieces
-//               and planes (VD3::cell_geometry); mean over 16 ranks (home's last, so that
-//               home's cells and links are those compared with before)
-//   links_near  the link build now: VD3::home_links over those cells (the receive counts
+//   cells_near  the cell build of main: VD3::own_cell, then VD3::near_cells with the largest
+//               cell radius as the reach (an allreduce in comm vd3, taken here from all cells)
+//               and their pieces and planes (VD3::cell_geometry); mean over 16 ranks (home's
+//               last, so that home's cells and links are those compared with before)
+//   links_near  the link build of main: VD3::home_links over those cells (the receive counts
 //               travel in messages from the senders in comm vd3: not timed here)
+//   cells_loc   the cell build now: VD3::near_cells with the rank's own cell radius as the
+//               reach, its tells (VD3::must_tell) and the cells of the ranks that tell it
+//               (VD3::add_cells; who tells it from the cells of all P, untimed); links_loc
+//               the link build over those; both paths' links compared for all 16 ranks
 //   trial_all   one trial step of fix vd3/balance's centroidal move before: the trial owner
 //               of every atom by VD3::nearest over all P (power weights, generators moved)
 //   trial_bins  the same step with the generator bins (the move of 3a1d0e1): VD3::GenBins
@@ -151,8 +155,24 @@ int main(int argc, char **argv)
     }
     return true;
   };
+  // four passes, the first to warm up (caches, the heap: at P = 64 the loop would otherwise
+  // start right after the process did), each rank's times the least of the other three (the
+  // machine is shared), counted in the last
+  const int NPASS = 4;
+  std::vector<double> m_near(nhomes, 1e30), m_lnear(nhomes, 1e30), m_loc(nhomes, 1e30),
+      m_lloc(nhomes, 1e30);
+  for (int pass = 0; pass < NPASS; pass++)
   for (int r = nhomes - 1; r >= 0; r--) {
     const int h = (home + r * 7919) % P;
+    if (pass == NPASS - 1 && r == nhomes - 1) {
+      nnear = nloc = ntold = ntell = reach = 0.0;
+      mem_now = mem_loc = 0;
+      mode = loc_differ = 0;
+      for (auto &t : told_of) t.clear();
+    }
+    auto keep = [&](std::vector<double> &m, double t) {
+      if (pass > 0) m[r] = std::min(m[r], t);
+    };
     t0 = now();
     VD3::Cell own;
     VD3::own_cell(b, P, gen.data(), w.data(), search, h, own);
@@ -160,11 +180,11 @@ int main(int argc, char **argv)
     std::vector<VD3::CellGeom> ngeoms(near.ids.size());
     for (std::size_t i = 0; i < near.ids.size(); i++)
       VD3::cell_geometry(b, near.cells[i], 1, ngeoms[i]);
-    t_near += now() - t0;
+    keep(m_near, now() - t0);
     t0 = now();
     std::vector<int> nsend;
     VD3::home_links(b, near, ngeoms, h, cut, links_near, nsend);
-    t_links_near += now() - t0;
+    keep(m_lnear, now() - t0);
     nnear += near.ids.size();
     for (std::size_t i = 0; i < near.ids.size(); i++)
       mem_now += cell_bytes(near.cells[i]) + geom_bytes(ngeoms[i]);
@@ -189,11 +209,11 @@ int main(int argc, char **argv)
     std::vector<VD3::CellGeom> lgeoms(loc.ids.size());
     for (std::size_t i = 0; i < loc.ids.size(); i++)
       VD3::cell_geometry(b, loc.cells[i], 1, lgeoms[i]);
-    t_loc += now() - t0;
+    keep(m_loc, now() - t0);
     t0 = now();
     std::vector<VD3::Link> links_loc;
     VD3::home_links(b, loc, lgeoms, h, cut, links_loc, nsend);
-    t_links_loc += now() - t0;
+    keep(m_lloc, now() - t0);
     nloc += loc.ids.size();
     ntold += add.size();
     reach += rho;
@@ -202,6 +222,8 @@ int main(int argc, char **argv)
     mem_loc += link_bytes(links_loc);
     if (docells && !same_links(links_near, links_loc)) loc_differ++;
   }
+  for (int r = 0; r < nhomes; r++)
+    t_near += m_near[r], t_links_near += m_lnear[r], t_loc += m_loc[r], t_links_loc += m_lloc[r];
   t_near /= nhomes;
   t_links_near /= nhomes;
   nnear /= nhomes;

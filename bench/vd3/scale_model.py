@@ -2,9 +2,10 @@
 random generators in a periodic box, 2-d and 3-d, N/P atoms in its cell moved a little (as
 between reneighbourings). It times the owner search of main (all P generators) against the
 ring search of src/VD3/vd3_cells.cpp (home cell + face neighbours, bins when uncertain), the
-ring's build; the cell and link build of main (all P cells, the link test against all P ranks
-both ways) against this one (the rank's own cell and the cells near it, its links to them),
-time and memory per rank, with the links checked to be the same; and one trial step
+ring's build; the cell and link build of before (all P cells, the link test against all P ranks
+both ways), of main (the rank's own cell and the cells within the largest cell radius of all P
+of it) and now (within the rank's own cell radius, plus the cells that tell it), time and
+memory per rank, with the links checked to be the same; and one trial step
 of fix vd3/balance's centroidal move (the trial owner of every atom among P moved, weighted
 generators) over all P as before against the generator bins (VD3::nearest_binned) as now;
 and the rank holding only its neighbourhood's generators (vd3_genset.h): their bins, cells,

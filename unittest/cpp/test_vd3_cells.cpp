@@ -2,7 +2,8 @@
 // the box (volumes sum to it), faces pair up (j is i's neighbour across a face of area A exactly
 // when i is j's, with the same A), a point lies in the cell of its nearest generator, and
 // compute_cell agrees with compute_cells. The cells a rank builds itself (own_cell,
-// near_cells) are those of the whole build, and give home the links the whole build gives.
+// near_cells, with the largest radius or the own one and the cells told) are those of the whole
+// build, and give home the links the whole build gives.
 
 #include "vd3_cells.h"
 
@@ -263,6 +264,24 @@ void expect_same_cell(const Cell &a, const Cell &b, double L, const char *what, 
   EXPECT_EQ(nbrs(a), nbrs(b)) << what << " " << id;
 }
 
+// the same links: ranks, shifts, zones (boxes and planes to round-off), in the same order
+void expect_same_links(const std::vector<Link> &lw, const std::vector<Link> &ln, double L, int home)
+{
+  ASSERT_EQ(lw.size(), ln.size()) << "home " << home;
+  for (std::size_t l = 0; l < lw.size(); l++) {
+    EXPECT_EQ(lw[l].proc, ln[l].proc);
+    for (int k = 0; k < 3; k++) EXPECT_EQ(lw[l].shift[k], ln[l].shift[k]);
+    ASSERT_EQ(lw[l].zones.size(), ln[l].zones.size());
+    for (std::size_t z = 0; z < lw[l].zones.size(); z++) {
+      const Zone &a = lw[l].zones[z], &e = ln[l].zones[z];
+      for (int k = 0; k < 6; k++) EXPECT_NEAR(a.box[k], e.box[k], 1e-9 * L);
+      ASSERT_EQ(a.planes.size(), e.planes.size());
+      for (std::size_t q = 0; q < a.planes.size(); q++)
+        EXPECT_NEAR(a.planes[q], e.planes[q], 1e-9 * L);
+    }
+  }
+}
+
 TEST_P(LocalCells, SameCellsAndLinksAsTheWholeBuild)
 {
   const Local &c = GetParam();
@@ -338,19 +357,7 @@ TEST_P(LocalCells, SameCellsAndLinksAsTheWholeBuild)
     std::vector<int> sw, sn;
     home_links(b, whole, wgeoms, home, cut, lw, sw);
     home_links(b, near, ngeoms, home, cut, ln, sn);
-    ASSERT_EQ(lw.size(), ln.size()) << "home " << home;
-    for (std::size_t l = 0; l < lw.size(); l++) {
-      EXPECT_EQ(lw[l].proc, ln[l].proc);
-      for (int k = 0; k < 3; k++) EXPECT_EQ(lw[l].shift[k], ln[l].shift[k]);
-      ASSERT_EQ(lw[l].zones.size(), ln[l].zones.size());
-      for (std::size_t z = 0; z < lw[l].zones.size(); z++) {
-        const Zone &a = lw[l].zones[z], &e = ln[l].zones[z];
-        for (int k = 0; k < 6; k++) EXPECT_NEAR(a.box[k], e.box[k], 1e-9 * L);
-        ASSERT_EQ(a.planes.size(), e.planes.size());
-        for (std::size_t q = 0; q < a.planes.size(); q++)
-          EXPECT_NEAR(a.planes[q], e.planes[q], 1e-9 * L);
-      }
-    }
+    expect_same_links(lw, ln, L, home);
     // the reach of home's own radius and the cells that tell home (those that can link and
     // are larger, VD3::tells, as comm vd3 gets them): the same links again
     CellSet loc;
@@ -368,12 +375,7 @@ TEST_P(LocalCells, SameCellsAndLinksAsTheWholeBuild)
     std::vector<Link> ll;
     std::vector<int> sl;
     home_links(b, loc, lgeoms, home, cut, ll, sl);
-    ASSERT_EQ(lw.size(), ll.size()) << "home " << home;
-    for (std::size_t l = 0; l < lw.size(); l++) {
-      EXPECT_EQ(lw[l].proc, ll[l].proc);
-      for (int k = 0; k < 3; k++) EXPECT_EQ(lw[l].shift[k], ll[l].shift[k]);
-      EXPECT_EQ(lw[l].zones.size(), ll[l].zones.size());
-    }
+    expect_same_links(lw, ll, L, home);
     // the face neighbours (the owner search's ring) whatever the reach
     for (const auto &f : own.faces)
       if (f.nbr >= 0) EXPECT_GE(loc.index(f.nbr), 0) << "face neighbour " << f.nbr;
