@@ -441,8 +441,10 @@ bool direct_cell(const Box &b, const double *gen, const double *w, const OwnerSe
   const double dw = std::max(0.0, search.wmax - wid);
   const double lmax = std::max(b.prd[0], std::max(b.prd[1], b.prd[2]));
   double r = 3.0 * search.bins.spacing() + std::sqrt(dw);
-  voro::voronoicell_neighbor c;
-  std::vector<std::pair<double, std::array<double, 4>>> cand;    // |d|^2, (d, generator)
+  // one cell and candidate list per thread, reused: init() below starts the cell afresh (its
+  // arrays kept), so that a cut does not pay their allocation each time
+  thread_local voro::voronoicell_neighbor c;
+  thread_local std::vector<std::pair<double, std::array<double, 4>>> cand;    // |d|^2, (d, generator)
   for (;;) {
     double lo[3], hi[3];    // the cube around g, relative to it
     int art[2][3] = {{0, 0, 0}, {0, 0, 0}};
@@ -466,8 +468,14 @@ bool direct_cell(const Box &b, const double *gen, const double *w, const OwnerSe
     }
     if (whole) return false;
 
-    // every image of every generator in the cube (along the image axes, shifts of L)
+    // every image of every generator in the cube (along the image axes, shifts of L) and
+    // within r of g: a certified cell has its reach within r, and the cuts run in order of
+    // distance, so those beyond r would only follow every one within it and end the cutting
+    // (the same cell); an uncertified cell is cut again from a larger cube
     cand.clear();
+    const double r2 = r * r;
+    bool one[3];
+    for (int k = 0; k < 3; k++) one[k] = hi[k] - lo[k] < b.prd[k];
     double qlo[3], qhi[3];
     for (int k = 0; k < 3; k++) qlo[k] = g[k] + lo[k], qhi[k] = g[k] + hi[k];
     search.bins.in_region(qlo, qhi, b.images, [&](int i) {
@@ -475,7 +483,13 @@ bool direct_cell(const Box &b, const double *gen, const double *w, const OwnerSe
       int smin[3] = {0, 0, 0}, smax[3] = {0, 0, 0};
       for (int k = 0; k < 3; k++) {
         base[k] = gen[3 * i + k] - g[k];
-        if (b.images[k]) {
+        if (b.images[k] && one[k]) {
+          // the cube narrower than the box: the nearest image or none
+          const int s = static_cast<int>(std::nearbyint(-base[k] / b.prd[k]));
+          const double d = base[k] + s * b.prd[k];
+          if (d < lo[k] || d > hi[k]) return;
+          smin[k] = smax[k] = s;
+        } else if (b.images[k]) {
           smin[k] = static_cast<int>(std::ceil((lo[k] - base[k]) / b.prd[k]));
           smax[k] = static_cast<int>(std::floor((hi[k] - base[k]) / b.prd[k]));
         } else if (base[k] < lo[k] || base[k] > hi[k])
@@ -487,7 +501,8 @@ bool direct_cell(const Box &b, const double *gen, const double *w, const OwnerSe
             if (i == id && !s0 && !s1 && !s2) continue;
             const double d[3] = {base[0] + s0 * b.prd[0], base[1] + s1 * b.prd[1],
                                  base[2] + s2 * b.prd[2]};
-            cand.push_back({d[0] * d[0] + d[1] * d[1] + d[2] * d[2], {d[0], d[1], d[2], (double) i}});
+            const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+            if (d2 <= r2) cand.push_back({d2, {d[0], d[1], d[2], (double) i}});
           }
     });
     std::sort(cand.begin(), cand.end(),

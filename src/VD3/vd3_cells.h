@@ -137,15 +137,28 @@ namespace VD3 {
         return;
       }
       for (int i = first[0]; i <= last[0]; i++)
-        for (int j = first[1]; j <= last[1]; j++)
+        for (int j = first[1]; j <= last[1]; j++) {
+          // along l the codes ascend (but where the bins wrap): each search starts at the last
+          // one's place, by steps doubling from it, then halving
+          auto from = codes.begin();
+          long long prev = -1;
           for (int l = first[2]; l <= last[2]; l++) {
             const long long code = wrap_bin(i, 0) +
                 static_cast<long long>(nb[0]) * (wrap_bin(j, 1) + static_cast<long long>(nb[1]) * wrap_bin(l, 2));
-            auto it = std::lower_bound(codes.begin(), codes.end(), code);
+            if (code < prev) from = codes.begin();
+            prev = code;
+            auto upto = from;
+            for (std::ptrdiff_t step = 1; upto != codes.end() && *upto < code; step *= 2) {
+              from = upto;
+              upto = codes.end() - from > step ? from + step : codes.end();
+            }
+            auto it = std::lower_bound(from, upto, code);
+            from = it;
             if (it == codes.end() || *it != code) continue;
             const std::size_t c = it - codes.begin();
             for (int q = start[c]; q < start[c + 1]; q++) f(ids[q]);
           }
+        }
     }
 
     // the largest bin edge: about one generator per bin, so the generator spacing
