@@ -46,9 +46,10 @@ static constexpr int NBIG = 64;               // generators a move may carry bey
 CommVD3::CommVD3(LAMMPS *lmp, Comm *oldcomm) :
     CommTiled(lmp, oldcomm), images(1), chamfer(1), zoneatoms(0), slab(-1), relaymin(128),
     time_cells(0.0), nmigrated(0), nlinks(0), nexch_local(0), nexch_irregular(0),
-    nexch_messages(0), nexch_bytes(0), cells_mode(0), ncells_told(0), ngather(0), nowner_far(0), nround2(0),
-    nround1(0), nround1_direct(0), nround1_refused(0), nround1_messages(0), nround1_bytes(0),
-    nround1_heldmsgs(0), full(true), heldradius(0.0), rhomax_last(0.0), wspread_last(0.0),
+    nexch_messages(0), nexch_bytes(0), cells_mode(0), ncells_told(0), ngather(0),
+    nowner_far(0), nround2(0), nround1(0), nround1_direct(0), nround1_refused(0),
+    nround1_messages(0), nround1_bytes(0), nround1_heldmsgs(0), full(true), heldradius(0.0),
+    rhomax_last(0.0), wspread_last(0.0),
     cells_valid(false), cutlinks(-1.0),
     nswap_vd3(0)
 {
@@ -510,8 +511,8 @@ void CommVD3::rebuild(double cut)
   double rho = VD3::cell_radius(own), rhomax = rho;
   MPI_Allreduce(&rho, &rhomax, 1, MPI_DOUBLE, MPI_MAX, world);
   VD3::CellSet near;
-  cells_mode = VD3::near_cells(vbox, n, gen.data(), wgt.data(), search, own, home, cut,
-                               rho, near);
+  cells_mode = VD3::near_cells(vbox, n, gen.data(), wgt.data(), search, own, home, cut, rho,
+                               near);
   bool unheld = false;    // told by a rank I do not hold: the held set is too small
   {
     std::vector<int> dest, src, told;

@@ -444,7 +444,7 @@ bool direct_cell(const Box &b, const double *gen, const double *w, const OwnerSe
   // one cell and candidate list per thread, reused: init() below starts the cell afresh (its
   // arrays kept), so that a cut does not pay their allocation each time
   thread_local voro::voronoicell_neighbor c;
-  thread_local std::vector<std::pair<double, std::array<double, 4>>> cand;    // |d|^2, (d, generator)
+  thread_local std::vector<std::pair<double, std::array<double, 4>>> cand;    // |d|^2, (d, id)
   for (;;) {
     double lo[3], hi[3];    // the cube around g, relative to it
     int art[2][3] = {{0, 0, 0}, {0, 0, 0}};
@@ -627,7 +627,8 @@ int VD3::add_cells(const Box &b, int ngen, const double *gen, const double *w,
   std::vector<Cell> made(fresh.size());
   std::vector<int> rest, at;
   for (std::size_t i = 0; i < fresh.size(); i++)
-    if (!direct_cell(b, gen, w, search, fresh[i], made[i])) rest.push_back(fresh[i]), at.push_back(i);
+    if (!direct_cell(b, gen, w, search, fresh[i], made[i]))
+      rest.push_back(fresh[i]), at.push_back(i);
   if (!rest.empty()) {
     std::vector<Cell> some;
     whole_box_cells(b, ngen, gen, w, rest, some);

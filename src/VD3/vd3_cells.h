@@ -136,16 +136,17 @@ namespace VD3 {
         }
         return;
       }
-      for (int i = first[0]; i <= last[0]; i++)
+      for (int i = first[0]; i <= last[0]; i++) {
+        // the codes ascend along l, and from the first l of one j to that of the next (but
+        // where the bins wrap): each search starts at the place of the last one below it, by
+        // steps doubling from there, then halving; from the start where none is below
+        auto from = codes.begin(), rowfrom = codes.begin();
+        long long prev = -1, rowcode = -1;
         for (int j = first[1]; j <= last[1]; j++) {
-          // along l the codes ascend (but where the bins wrap): each search starts at the last
-          // one's place, by steps doubling from it, then halving
-          auto from = codes.begin();
-          long long prev = -1;
           for (int l = first[2]; l <= last[2]; l++) {
             const long long code = wrap_bin(i, 0) +
                 static_cast<long long>(nb[0]) * (wrap_bin(j, 1) + static_cast<long long>(nb[1]) * wrap_bin(l, 2));
-            if (code < prev) from = codes.begin();
+            if (code < prev) from = code < rowcode ? codes.begin() : rowfrom;
             prev = code;
             auto upto = from;
             for (std::ptrdiff_t step = 1; upto != codes.end() && *upto < code; step *= 2) {
@@ -154,11 +155,13 @@ namespace VD3 {
             }
             auto it = std::lower_bound(from, upto, code);
             from = it;
+            if (l == first[2]) rowfrom = it, rowcode = code;
             if (it == codes.end() || *it != code) continue;
             const std::size_t c = it - codes.begin();
             for (int q = start[c]; q < start[c + 1]; q++) f(ids[q]);
           }
         }
+      }
     }
 
     // the largest bin edge: about one generator per bin, so the generator spacing
