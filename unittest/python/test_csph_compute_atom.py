@@ -99,16 +99,19 @@ def test_pressure_of_the_step_between_outputs(run, tmp_path):
 
 def test_smoothing_length_adaptive(run, tmp_path):
     """h adaptive eta hmin a hmax b: h_i = eta (m_i/rho_i)^(1/3) kept within [a, b] times the
-    pair_coeff h of the type."""
+    pair_coeff h of the type, the lower bound smooth (hsoft w, default 0.02: below h_lo = a h,
+    h_lo (1 + w expm1((h_v/h_lo - 1)/w)))."""
     res = run(deck(pair="csph h adaptive 1.3 hmin 0.9 hmax 1.0", coeff="* * 1.25", steps=5),
               cwd=tmp_path)
     assert res.ok, res.stdout[-2000:]
     fr = read_dump(tmp_path / "dump.csph")[5]
     m = np.where(col(fr, "type") == 1, 1.0, 0.7)
-    h = np.clip(1.3 * np.cbrt(m / col(fr, "c_a[1]")), 0.9 * 1.25, 1.25)
+    hv, lo, w = 1.3 * np.cbrt(m / col(fr, "c_a[1]")), 0.9 * 1.25, 0.02
+    h = np.where(hv < lo, lo * (1.0 + w * np.expm1((hv / lo - 1.0) / w)), np.minimum(hv, 1.25))
     np.testing.assert_allclose(col(fr, "c_a[5]"), h, rtol=1e-14)
-    # all three branches occur: the lower bound, the rule, the upper bound
-    assert (h == 0.9 * 1.25).any() and ((h > 0.9 * 1.25) & (h < 1.25)).any() and (h == 1.25).any()
+    # all three branches occur: below the lower bound, the rule, the upper bound
+    assert (hv < lo).any() and ((hv > lo) & (hv < 1.25)).any() and (h == 1.25).any()
+    assert np.all(h > (1.0 - w) * lo) and np.all(h[hv < lo] < lo)
 
 
 def test_one_keyword_is_a_vector_and_group(run, tmp_path):

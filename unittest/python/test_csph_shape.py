@@ -149,11 +149,15 @@ run 10
     p_ref = (g - 1.0) * rho * e - g * pinf
     assert np.allclose(p, p_ref, rtol=1e-14, atol=0.0)
     assert np.allclose(c, np.sqrt(g * (p_ref + pinf) / rho), rtol=1e-14, atol=0.0)
-    # the rule of csph_smoothing.h: eta (m/rho)^(1/2) within [hmin, hmax] (1, 2) x pair_coeff h
+    # the rule of csph_smoothing.h: eta (m/rho)^(1/2) within [hmin, hmax] (1, 2) x pair_coeff h,
     # (expansion uniaxial: above the pair_coeff h it grows with the volume, h0 (hv/h0)^2)
     htype = np.where(typ == 1, 1.3, 1.1)
     hv = 1.2 * np.sqrt(m / rho)
     if expansion:
         assert np.any(hv > htype) and np.any(hv < htype)    # both branches of the rule are used
         hv = np.where(hv > htype, htype * (hv / htype) ** 2, hv)
-    assert np.allclose(h, np.clip(hv, htype, 2.0 * htype), rtol=1e-14, atol=0.0)
+    # the smooth lower bound (hsoft 0.02): below htype, htype (1 + w expm1((hv/htype - 1)/w))
+    w = 0.02
+    href = np.where(hv < htype, htype * (1.0 + w * np.expm1((hv / htype - 1.0) / w)),
+                    np.minimum(hv, 2.0 * htype))
+    assert np.allclose(h, href, rtol=1e-14, atol=0.0)

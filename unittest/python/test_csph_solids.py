@@ -159,10 +159,12 @@ neighbor $(0.3*v_dx) bin
     rows = rows_of(run(second, cwd=tmp_path / "rs"))
     last, ref = rows[-1], full[-1]
     assert last["Step"] == ref["Step"] == 60
-    # the restarted run stores the atoms in another order: sums differ in the last bits
+    # the restarted run stores the atoms in another order: sums differ in the last bits, and
+    # a compressed particle's h follows its density (the smooth lower bound, hsoft), so they
+    # reach the rates: the strain rate differed by 1.5e-13 relative
     for k in ref:
         scale = 200.0 * ref["c_tot[1]"] if k in ("c_tot[2]", "c_tot[3]") else abs(ref[k])
-        assert abs(last[k] - ref[k]) <= 1e-13 * scale, (k, last[k], ref[k])
+        assert abs(last[k] - ref[k]) <= 1e-12 * scale, (k, last[k], ref[k])
 
 
 def test_spinning_disk_angular_momentum(run):
