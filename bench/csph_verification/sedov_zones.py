@@ -24,7 +24,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from csph_vd3.cases import run_case  # noqa: E402
 from csph_vd3.cases import sedov  # noqa: E402
 from csph_vd3.cases.lattice import radial_bins  # noqa: E402
-from csph_vd3.cases.methods import CSPHDefault  # noqa: E402
+from csph_vd3.cases.methods import CSPHDefaultVariant  # noqa: E402
 from csph_vd3.exact import sedov as exact  # noqa: E402
 
 ZONES = ((0.0, 0.5), (0.5, 0.8), (0.8, 0.95), (0.95, 1.05), (1.05, 1.3))
@@ -65,17 +65,6 @@ def smoothed_exact(case, resolution, n_r=721, n_k=41):
     return zones, float(np.trapezoid(err, r0)), float(rs.max()), float(r_half / R)
 
 
-def variant(keywords):
-    """csph-default with `pair_style csph <keywords>` (walls kept)."""
-    class Variant(CSPHDefault):
-        def physics(self, dx, support, dim, walls=()):
-            return super().physics(dx, support, dim, walls).replace(
-                "pair_style csph", f"pair_style csph {keywords}", 1)
-    v = Variant()
-    v.name = f"csph-default[{keywords}]"
-    return v
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--case", default="sedov", choices=sorted(sedov.CASES))
@@ -97,7 +86,7 @@ def main():
               + " ".join(f"{z:.4f}" for z in zs) + f"  peak {peak:.3f}, R_half/R {r_half:.4f}")
         if a.smoothed_only:
             continue
-        m = run_case(a.case, variant(a.pair) if a.pair else a.method, res, r_dep=a.r_dep)
+        m = run_case(a.case, CSPHDefaultVariant(a.pair) if a.pair else a.method, res, r_dep=a.r_dep)
         p = m.profile
         r, rho = p["x"], p["rho"]
         vol = (1.0 / res) ** d / rho

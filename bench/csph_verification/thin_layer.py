@@ -20,21 +20,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 
 from csph_vd3.cases import stiff  # noqa: E402
-from csph_vd3.cases.methods import CSPHDefault, _walls  # noqa: E402
-
-
-class Variant(CSPHDefault):
-    """csph-default with extra pair_style keywords."""
-
-    def __init__(self, extra):
-        super().__init__()
-        self.extra = extra
-        self.name = f"csph-default {extra}".strip()
-
-    def physics(self, dx, support, dim, walls=()):
-        h = 1.6 * dx
-        return (f"pair_style csph {self.extra}{_walls(walls)}\npair_coeff * * {float(h)!r}\n"
-                f"neighbor {float(0.5 * dx)!r} bin\nneigh_modify every 1 delay 0 check yes\n")
+from csph_vd3.cases.methods import CSPHDefaultVariant  # noqa: E402
 
 
 def scatter(v, k=9):
@@ -75,7 +61,7 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|")
     for res in a.res:
         for extra in a.pair:
-            r = layer(stiff.run("tin_air", Variant(extra), res), a.bins)
+            r = layer(stiff.run("tin_air", CSPHDefaultVariant(extra), res), a.bins)
             print(f"| {extra or '(default)'} | {res} | {r['L1_rho_air']:.4f} | {r['L1_rho_tin']:.5f} | "
                   f"{r['rho_max']:.3f} | {r['core_mean']:+.4f} | {r['core_rms']:.4f} | "
                   f"{r['rho_scatter']:.4f} | {r['p_scatter']:.4f} |", flush=True)

@@ -107,9 +107,11 @@ def _wave(tmp_path, method, res):
 def test_simple_wave_converges_below_lammps_sph(tmp_path):
     """The smooth isentropic simple wave (cases/smooth.py), 10 rows, t = 0.5 (shock at 1.12):
     density and velocity converge at order >= 1.5 between 100 and 200 per unit, L1(rho)
-    5.0e-4 / 1.5e-4 (1.75; 5.0e-5 at 400), L1(u) 3.1e-4 / 1.0e-4 (1.6), and are below LAMMPS
-    SPH's on the same particles (8.3e-3 / 6.8e-3 and 9.1e-3 at 200). Without the smooth-flow
-    density rate the density stopped at 1.07e-3 (the number-density rate is 1 % short on the
+    3.6e-4 / 9.4e-5 (1.95; 2.4e-5 at 400; results/strips.md), L1(u) 2.6e-4 / 7.0e-5 (1.9), and
+    are below LAMMPS SPH's on the same particles (8.3e-3 / 6.8e-3 at 100 / 200). With the cut
+    lower bound of h (hsoft 0): 4.1e-4 / 1.2e-4 / 4.3e-5, L1(u) 3.0e-4 / 1.0e-4; before the
+    default's density rate 5.0e-4 / 1.5e-4. Without the smooth-flow density rate the density
+    stopped at 1.07e-3 (the number-density rate is 1 % short on the
     square lattice, whatever the resolution; correction none: 2.2e-3 in density and velocity)."""
     coarse, fine = _wave(tmp_path, "csph", 100), _wave(tmp_path, "csph", 200)
     assert fine.l1["u"] < coarse.l1["u"] / 2 ** 1.4, (coarse.l1, fine.l1)
@@ -144,8 +146,10 @@ def test_simple_wave_hexagonal_rows_are_a_periodic_hexagonal_lattice():
 
 def test_simple_wave_converges_on_the_hexagonal_lattice(tmp_path):
     """The simple wave on hexagonal rows (strips.py --lattice hex --cases simple_wave):
-    L1(rho) 4.34e-4 / 1.43e-4 at 100 / 200 per unit (order 1.60; 5.26e-5 / 2.03e-5 at 400 /
-    800, orders 1.45 and 1.38), below LAMMPS SPH's 5.0e-3 at 100 on the same particles."""
+    L1(rho) 3.66e-4 / 9.76e-5 at 100 / 200 per unit (order 1.91; 2.59e-5 / 6.84e-6 at 400 /
+    800, orders 1.91 and 1.92), below LAMMPS SPH's 5.0e-3 at 100 on the same particles (with the
+    cut lower bound of h, hsoft 0: 4.34e-4 / 1.43e-4 / 5.26e-5 / 2.03e-5, orders 1.60 / 1.45 /
+    1.38)."""
     coarse = smooth.run("csph", 100, lattice="hex", cwd=tmp_path / "c100")
     fine = smooth.run("csph", 200, lattice="hex", cwd=tmp_path / "c200")
     assert fine.extra["lattice"] == "hex" and fine.particles == 10 * 186, fine.particles
@@ -218,16 +222,18 @@ def test_thin_layer_wn_scatter_is_the_mismatch_of_density_and_flux_kernels():
     """bench/csph_verification/thin_layer.py (doc/csph_method.rst, "What the kernel sum
     leaves"): behind tin-air's air shock at 200 per mm the density of the default (W_n density,
     W_C2 fluxes) scatters from particle to particle at least 5 times more than with one kernel
-    for both (ndensity kernel: W_C2; kernel wendland/c4: W_C4), measured 0.071 against 0.0069 and
-    0.0034, while the pressure's scatter stays within a factor 2 of W_C2's (0.016 / 0.011)."""
+    for both (ndensity kernel: W_C2; kernel wendland/c4: W_C4), measured 0.053 against 0.0070 and
+    0.0039, while the pressure's scatter stays within a factor 2 of W_C2's (0.013 / 0.013; with the
+    cut lower bound of h, hsoft 0: 0.071 against 0.0069 and 0.0034, pressure 0.016 / 0.011)."""
     import importlib.util
     from pathlib import Path
     from csph_vd3.cases import stiff
+    from csph_vd3.cases.methods import CSPHDefaultVariant
     path = Path(__file__).resolve().parents[2] / "bench/csph_verification/thin_layer.py"
     spec = importlib.util.spec_from_file_location("thin_layer", path)
     tl = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(tl)
-    r = {extra: tl.layer(stiff.run("tin_air", tl.Variant(extra), 200))
+    r = {extra: tl.layer(stiff.run("tin_air", CSPHDefaultVariant(extra), 200))
          for extra in ("", "ndensity kernel", "kernel wendland/c4")}
     wn, c2, c4 = r[""], r["ndensity kernel"], r["kernel wendland/c4"]
     assert wn["rho_scatter"] > 5.0 * max(c2["rho_scatter"], c4["rho_scatter"]), r

@@ -204,17 +204,27 @@ class CSPHDefault(CSPH):
                 f"neighbor {float(0.5 * dx)!r} bin\nneigh_modify every 1 delay 0 check yes\n")
 
 
-class CSPHDefaultOrder1(CSPHDefault):
+class CSPHDefaultVariant(CSPHDefault):
+    """The default setting with extra `pair_style csph` keywords (walls kept), for the
+    diagnostics that vary one setting of the default; name csph-default[keywords] unless given."""
+
+    def __init__(self, keywords, name=None):
+        super().__init__()
+        self.keywords = keywords
+        self.name = name or f"csph-default[{keywords}]"
+
+    def physics(self, dx, support, dim, walls=()):
+        return super().physics(dx, support, dim, walls).replace(
+            "pair_style csph", f"pair_style csph {self.keywords}", 1)
+
+
+class CSPHDefaultOrder1(CSPHDefaultVariant):
     """The default setting at order 1 (`pair_style csph order 1`), the order of the walls'
     mirror images: a case with walls is then its mirrored scene (sedov_3d_octant = sedov_3d)."""
 
     def __init__(self):
-        super().__init__()
-        self.order, self.name = 1, "csph-default-o1"
-
-    def physics(self, dx, support, dim, walls=()):
-        return super().physics(dx, support, dim, walls).replace("pair_style csph",
-                                                                "pair_style csph order 1", 1)
+        super().__init__("order 1", "csph-default-o1")
+        self.order = 1
 
 
 def method(name: str) -> Method:
