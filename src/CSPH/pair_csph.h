@@ -285,6 +285,18 @@ class PairCSPH : public Pair {
     int mask;               // bit d: reflected along axis d
     int fric;               // the one wall of these (0..n-1) with friction, or -1 (none, or more)
     double mu;              // its friction coefficient
+    // the distance of point p from wall k of these, > 0 on the fluid side
+    double depth(int k, const double *p) const { return -side[k] * (p[dim[k]] - coord[k]); }
+    // p reflected in these walls' planes (a position), and a vector's components normal to them
+    // reversed (a velocity)
+    void reflect(double *p) const
+    {
+      for (int k = 0; k < n; k++) p[dim[k]] = 2.0 * coord[k] - p[dim[k]];
+    }
+    void flip(double *v) const
+    {
+      for (int k = 0; k < n; k++) v[dim[k]] = -v[dim[k]];
+    }
   };
   std::vector<Mirror> mirrors;
   void build_mirrors();

@@ -135,7 +135,7 @@ template <class Visit> void PairCSPH::each_wall_pair(Visit visit) const
       double di[3];    // > 0 on the fluid side
       bool near = true;
       for (int k = 0; k < m.n; k++) {
-        di[k] = -m.side[k] * (x[i][m.dim[k]] - m.coord[k]);
+        di[k] = m.depth(k, x[i]);
         near = near && di[k] < reach;
       }
       if (!near) continue;
@@ -145,7 +145,7 @@ template <class Visit> void PairCSPH::each_wall_pair(Visit visit) const
         const int j = jlist[jj] & NEIGHMASK;
         bool in = true;
         for (int k = 0; k < m.n && in; k++)
-          in = di[k] - m.side[k] * (x[j][m.dim[k]] - m.coord[k]) < reach;
+          in = di[k] + m.depth(k, x[j]) < reach;
         if (in) visit(i, j, m);
       }
     }
@@ -170,8 +170,9 @@ template <int KERNEL> void PairCSPH::wall_density()
   double *rho = hub->rho_eval();
   auto w_image = [&](int a, int b, const Mirror &m) {
     const int ta = type[a], tb = type[b];
-    double d[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
-    for (int k = 0; k < m.n; k++) d[m.dim[k]] = 2.0 * m.coord[k] - x[b][m.dim[k]] - x[a][m.dim[k]];
+    double d[3] = {x[b][0], x[b][1], x[b][2]};
+    m.reflect(d);
+    for (int k = 0; k < 3; k++) d[k] -= x[a][k];
     const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     if (rsq >= cutsq[ta][tb]) return 0.0;
     return wnorm[ta][tb] * Kernel<KERNEL>::f(std::sqrt(rsq) * hinv[ta][tb]);
@@ -234,10 +235,8 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
     const int ta = type[a], tb = type[b];
     double xb[3] = {x[b][0], x[b][1], x[b][2]};
     double vb[3] = {v[b][0], v[b][1], v[b][2]};
-    for (int k = 0; k < m.n; k++) {
-      xb[m.dim[k]] = 2.0 * m.coord[k] - xb[m.dim[k]];
-      vb[m.dim[k]] = -vb[m.dim[k]];
-    }
+    m.reflect(xb);
+    m.flip(vb);
     double dx = xb[0] - x[a][0], dy = xb[1] - x[a][1], dz = xb[2] - x[a][2];
     const double rsq = dx * dx + dy * dy + dz * dz;
     if (rsq >= cutsq[ta][tb] || rsq == 0.0) return;
@@ -254,7 +253,7 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
     if (a == b) {
       double *d3[3] = {&dx, &dy, &dz};
       for (int k = 0; k < m.n; k++)
-        if (-m.side[k] * (x[a][m.dim[k]] - m.coord[k]) < 0.0) {
+        if (m.depth(k, x[a]) < 0.0) {
           beyond = true;
           *d3[m.dim[k]] = -*d3[m.dim[k]];
         }
@@ -349,11 +348,9 @@ template <int SOLVER, int KERNEL> void PairCSPH::wall_terms()
           rates[a][RATE_D] += G * (ua - ub);
           // the image's part of the sum's change over the drift (eval(): gather)
           double o[3];
-          for (int k = 0; k < 3; k++) o[k] = (x[b][k] - drift[b][k]) - (x[a][k] - drift[a][k]);
-          for (int k = 0; k < m.n; k++) {
-            const int dk = m.dim[k];
-            o[dk] = (2.0 * m.coord[k] - (x[b][dk] - drift[b][dk])) - (x[a][dk] - drift[a][dk]);
-          }
+          for (int k = 0; k < 3; k++) o[k] = x[b][k] - drift[b][k];
+          m.reflect(o);
+          for (int k = 0; k < 3; k++) o[k] -= x[a][k] - drift[a][k];
           const double qo = std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) * hi;
           dnk[a] += wk - (qo < KERNEL_SUPPORT ? gn / hi * Kernel<KERNEL>::f(qo) : 0.0);
           // and the C4 parts of the number-density kernel W_n (ndensity compressed, wendland/c2)
