@@ -54,6 +54,9 @@ def test_good_input_runs(run):
     ("csph h adaptive 1.6 expansion radial",
      "Pair csph h adaptive expansion must be uniaxial or isotropic, not radial"),
     ("csph h adaptive 1.6 expansion", "Illegal pair_style csph h adaptive expansion command"),
+    ("csph h adaptive 1.6 hsoft 1.0", "Pair csph h adaptive hsoft must be >= 0 and < 1, not 1.0"),
+    ("csph h adaptive 1.6 hsoft -0.02", "Pair csph h adaptive hsoft must be >= 0 and < 1, not -0.02"),
+    ("csph h adaptive 1.6 hsoft", "Illegal pair_style csph h adaptive hsoft command"),
 ])
 def test_bad_pair_keyword(run, style, needle):
     out = fails(run, inp(pair=f"pair_style {style}\npair_coeff * * 0.15\n"), needle)
